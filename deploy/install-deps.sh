@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package gbc needs to build, run and test.
+# Idempotent and non-interactive: safe to run again; works as root (no sudo needed)
+# or as a user with sudo.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake pkg-config git
+  # middleware: Fast DDS 2.9.1, Fast CDR 1.0.26, the IDL generator and the CLI tools
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  # algorithms
+  libeigen3-dev libassimp-dev libyaml-cpp-dev nlohmann-json3-dev
+  # tests and benchmarks; assimp's hostile sample files for the intake tests
+  googletest libgtest-dev libgmock-dev libbenchmark-dev assimp-testmodels
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then
+  sudo_cmd=(sudo)
+fi
+
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
