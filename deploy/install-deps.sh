@@ -13,6 +13,8 @@ packages=(
   libeigen3-dev libassimp-dev libyaml-cpp-dev nlohmann-json3-dev
   # tests and benchmarks; assimp's hostile sample files for the intake tests
   googletest libgtest-dev libgmock-dev libbenchmark-dev assimp-testmodels
+  # peers for benchmarks only (never on the product's path): CGAL's SDF segmentation
+  libcgal-dev
 )
 
 missing=()

@@ -1,10 +1,26 @@
 include(GoogleTest)
 
-# gbc_add_test(NAME SOURCES... [LIBS ...]): one GoogleTest executable registered with ctest.
+# DDS domain ids of tests that start participants: one per test executable, all <= 100, so
+# tests running in parallel (ctest -j) never see each other. Taken so far:
+#   10  tests/idl/mesh_request_dds_test
+set(GBC_TEST_DDS_PROFILES "${CMAKE_CURRENT_SOURCE_DIR}/dds/loopback_profiles.xml")
+
+# gbc_add_test(NAME SOURCES... [LIBS ...] [DDS_DOMAIN N]): one GoogleTest executable registered
+# with ctest. With DDS_DOMAIN the test gets GBC_TEST_DOMAIN=N and a main() that selects the
+# loopback-only profiles file with SKIP_DEFAULT_XML_FILE=1 (dds/dds_test_main.cpp).
 function(gbc_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE gbc_common gbc_warnings GTest::gtest GTest::gtest_main ${ARG_LIBS})
+  cmake_parse_arguments(ARG "" "DDS_DOMAIN" "SOURCES;LIBS" ${ARGN})
+  if(DEFINED ARG_DDS_DOMAIN)
+    add_executable(${name} ${ARG_SOURCES} ${PROJECT_SOURCE_DIR}/tests/dds/dds_test_main.cpp)
+    target_link_libraries(${name} PRIVATE GTest::gtest)
+    target_compile_definitions(${name} PRIVATE
+      GBC_TEST_DOMAIN=${ARG_DDS_DOMAIN}
+      GBC_TEST_DDS_PROFILES="${GBC_TEST_DDS_PROFILES}")
+  else()
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main)
+  endif()
+  target_link_libraries(${name} PRIVATE gbc_common gbc_warnings ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE
     GBC_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
     GBC_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")

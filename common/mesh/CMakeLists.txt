@@ -2,4 +2,14 @@
 target_sources(gbc_common PRIVATE
   triangle_mesh.cpp
   mass_properties.cpp
+  mesh_topology.cpp
+  vertex_normals.cpp
+  clean_mesh.cpp
+  orient_faces.cpp
+  length_unit.cpp
+  mesh_intake_error.cpp
+  mesh_file_scan.cpp
+  mesh_report.cpp
+  load_mesh.cpp
+  write_ply.cpp
 )

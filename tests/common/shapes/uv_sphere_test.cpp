@@ -17,8 +17,8 @@ TEST(UvSphere, ThesisSphereHas762Vertices) {
 
 TEST(UvSphere, VolumeAndCentroidApproachAnalytic) {
   const double radius = 0.1;
-  const MassProperties props = compute_mass_properties(make_uv_sphere(radius, 64, 128).vertices(),
-                                                       make_uv_sphere(radius, 64, 128).faces());
+  const TriangleMesh sphere = make_uv_sphere(radius, 64, 128);
+  const MassProperties props = compute_mass_properties(sphere.vertices(), sphere.faces());
   const double exact = 4.0 / 3.0 * M_PI * radius * radius * radius;
   EXPECT_GT(props.volume, 0.0) << "wound outward";
   EXPECT_NEAR(props.volume / exact, 1.0, 2e-3);

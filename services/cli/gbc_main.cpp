@@ -1,0 +1,65 @@
+// gbc: the command-line front end of Grasping By Components.
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "command_line.h"
+#include "exit_status.h"
+#include "subcommands.h"
+
+namespace {
+
+struct Subcommand {
+  const char* name;
+  const char* summary;
+  int (*run)(const std::vector<std::string>&);
+};
+
+const Subcommand kSubcommands[] = {
+    {"inspect", "load a mesh, clean it and print the intake report", gbc::cli::run_inspect},
+    {"generate", "write a synthetic object with its ground-truth part labels", gbc::cli::run_generate},
+};
+
+void print_overview(std::ostream& out) {
+  out << "usage: gbc COMMAND [ARGS...]   (gbc COMMAND -h for a command's options)\n\n"
+         "Grasping By Components: where to put a robot hand's fingertips on an unseen object.\n\n"
+         "commands:\n";
+  for (const Subcommand& sub : kSubcommands) {
+    out << "  " << sub.name << std::string(12 - std::string(sub.name).size(), ' ') << sub.summary
+        << "\n";
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    print_overview(std::cerr);
+    return gbc::cli::kExitUsage;
+  }
+  const std::string name = argv[1];
+  if (name == "-h" || name == "--help" || name == "help") {
+    print_overview(std::cout);
+    return gbc::cli::kExitOk;
+  }
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  for (const Subcommand& sub : kSubcommands) {
+    if (name != sub.name) continue;
+    try {
+      return sub.run(args);
+    } catch (const gbc::cli::UsageError& e) {
+      std::cerr << "gbc " << name << ": " << e.what() << " (see gbc " << name << " -h)\n";
+      return gbc::cli::kExitUsage;
+    } catch (const std::exception& e) {
+      std::cerr << "gbc " << name << ": internal error: " << e.what() << "\n";
+      return gbc::cli::kExitInternalError;
+    } catch (...) {
+      std::cerr << "gbc " << name << ": internal error: unknown exception\n";
+      return gbc::cli::kExitInternalError;
+    }
+  }
+  std::cerr << "gbc: unknown command '" << name << "'\n\n";
+  print_overview(std::cerr);
+  return gbc::cli::kExitUsage;
+}

@@ -1,0 +1,13 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace gbc::cli {
+
+/// Each `gbc` subcommand takes its arguments (after the subcommand name) and returns an
+/// ExitStatus. It throws UsageError for command-line mistakes; main maps exceptions to statuses.
+int run_inspect(const std::vector<std::string>& args);
+int run_generate(const std::vector<std::string>& args);
+
+}  // namespace gbc::cli
