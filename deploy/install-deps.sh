@@ -11,10 +11,13 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   # algorithms
   libeigen3-dev libassimp-dev libyaml-cpp-dev nlohmann-json3-dev
+  # convex hulls (reentrant libqhull_r): classic force-closure test and Ferrari-Canny quality
+  libqhull-dev
   # tests and benchmarks; assimp's hostile sample files for the intake tests
   googletest libgtest-dev libgmock-dev libbenchmark-dev assimp-testmodels
-  # peers for benchmarks only (never on the product's path): CGAL's SDF segmentation
-  libcgal-dev
+  # peers for benchmarks only (never on the product's path): CGAL's SDF segmentation,
+  # GLPK's exact LP force-closure reference
+  libcgal-dev libglpk-dev
 )
 
 missing=()

@@ -19,6 +19,8 @@ struct Subcommand {
 const Subcommand kSubcommands[] = {
     {"inspect", "load a mesh, clean it and print the intake report", gbc::cli::run_inspect},
     {"generate", "write a synthetic object with its ground-truth part labels", gbc::cli::run_generate},
+    {"segment", "cut a mesh into parts at its concavities (Chen & Georganas, Zhang)", gbc::cli::run_segment},
+    {"eval-seg", "score the segmenter against human part labels", gbc::cli::run_eval_seg},
 };
 
 void print_overview(std::ostream& out) {

@@ -9,5 +9,7 @@ namespace gbc::cli {
 /// ExitStatus. It throws UsageError for command-line mistakes; main maps exceptions to statuses.
 int run_inspect(const std::vector<std::string>& args);
 int run_generate(const std::vector<std::string>& args);
+int run_segment(const std::vector<std::string>& args);
+int run_eval_seg(const std::vector<std::string>& args);
 
 }  // namespace gbc::cli

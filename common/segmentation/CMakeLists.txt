@@ -1,0 +1,11 @@
+# Sources of common/segmentation (explicit list).
+target_sources(gbc_common PRIVATE
+  segmentation_metrics.cpp
+  mesh_segmentation.cpp
+  region_merging.cpp
+  segmentation_steps.cpp
+  chen_segmentation.cpp
+  zhang_segmentation.cpp
+  surface_closest_point.cpp
+  segmentation_benchmark.cpp
+)
