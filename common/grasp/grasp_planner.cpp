@@ -1,0 +1,316 @@
+#include "grasp/grasp_planner.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "grasp/grasp_random.h"
+
+namespace gbc {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+void fail(const std::string& field, double value, const std::string& rule) {
+  std::ostringstream os;
+  os << "GraspPlannerOptions: " << field << " " << rule << ", got " << value;
+  throw std::invalid_argument(os.str());
+}
+
+GraspPlanResult no_grasp(GraspPlanResult r, NoGraspReason reason, std::string why) {
+  r.status = GraspStatus::kNoGrasp;
+  r.reason = reason;
+  r.why = std::move(why);
+  return r;
+}
+
+}  // namespace
+
+void check_grasp_planner_options(const GraspPlannerOptions& o) {
+  check_wrench_options(o.wrenches);
+  if (o.fingers < 4) fail("fingers", o.fingers, "must be >= 4");
+  if (!(o.quality_threshold >= 0.0) || !std::isfinite(o.quality_threshold))
+    fail("quality_threshold", o.quality_threshold, "must be finite and >= 0");
+  if (!(o.alpha >= 0.0 && o.alpha <= 1.0)) fail("alpha", o.alpha, "must be in [0, 1]");
+  if (o.nmax < 0) fail("nmax", o.nmax, "must be >= 0");
+  if (o.best_of < 1) fail("best_of", o.best_of, "must be >= 1");
+  if (!(o.min_spacing >= 0.0) || !std::isfinite(o.min_spacing))
+    fail("min_spacing", o.min_spacing, "must be finite and >= 0");
+  if (!(o.alignment_tolerance >= 0.0 && o.alignment_tolerance < 1.0))
+    fail("alignment_tolerance", o.alignment_tolerance, "must be in [0, 1)");
+  if (o.max_nth_tests < 1) fail("max_nth_tests", static_cast<double>(o.max_nth_tests), "must be >= 1");
+  if (o.max_first_draws < 1)
+    fail("max_first_draws", static_cast<double>(o.max_first_draws), "must be >= 1");
+  if (std::isnan(o.time_budget_ms)) fail("time_budget_ms", o.time_budget_ms, "must not be NaN");
+}
+
+bool non_aligned(const Eigen::Ref<const Eigen::MatrixXd>& points, double tolerance) {
+  const Eigen::Index k = points.rows();
+  if (k < 3) return false;
+  Eigen::Index a = 0;
+  Eigen::Index b = 0;
+  double span2 = 0.0;
+  if (k <= 16) {
+    for (Eigen::Index i = 0; i < k; ++i) {
+      for (Eigen::Index j = i + 1; j < k; ++j) {
+        const double d2 = (points.row(i) - points.row(j)).squaredNorm();
+        if (d2 > span2) {
+          span2 = d2;
+          a = i;
+          b = j;
+        }
+      }
+    }
+  } else {
+    // Large sets (all candidates): O(k) line through a point and the point farthest from it,
+    // whose length is at least half the diameter.
+    for (Eigen::Index j = 1; j < k; ++j) {
+      const double d2 = (points.row(j) - points.row(0)).squaredNorm();
+      if (d2 > span2) {
+        span2 = d2;
+        b = j;
+      }
+    }
+  }
+  if (!(span2 > 0.0)) return false;
+  const Eigen::Vector3d origin = points.row(a).transpose();
+  const Eigen::Vector3d axis = (points.row(b).transpose() - origin) / std::sqrt(span2);
+  const double limit = tolerance * std::sqrt(span2);
+  for (Eigen::Index i = 0; i < k; ++i) {
+    const Eigen::Vector3d v = points.row(i).transpose() - origin;
+    if ((v - v.dot(axis) * axis).norm() > limit) return true;
+  }
+  return false;
+}
+
+GraspPlanResult plan_grasp(const Eigen::Ref<const Eigen::MatrixXd>& positions,
+                           const Eigen::Ref<const Eigen::MatrixXd>& normals,
+                           const Eigen::Vector3d& center_of_mass, const GraspPlannerOptions& o) {
+  check_grasp_planner_options(o);
+  const Clock::time_point start = Clock::now();
+  const GraspCandidates candidates(positions, normals, center_of_mass, o.wrenches, o.part);
+  const double setup_ms = ms_since(start);
+  GraspPlanResult r = plan_grasp(candidates, o);
+  r.elapsed_ms += setup_ms;
+  return r;
+}
+
+GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlannerOptions& o) {
+  check_grasp_planner_options(o);
+  const WrenchOptions& w = candidates.wrench_options();
+  if (w.mu != o.wrenches.mu || w.edges != o.wrenches.edges || w.torque_length != o.wrenches.torque_length) {
+    std::ostringstream os;
+    os << "plan_grasp: options.wrenches (mu " << o.wrenches.mu << ", edges " << o.wrenches.edges
+       << ", torque_length " << o.wrenches.torque_length << ") differ from the candidates' (mu " << w.mu
+       << ", edges " << w.edges << ", torque_length " << w.torque_length << ")";
+    throw std::invalid_argument(os.str());
+  }
+  const Clock::time_point start = Clock::now();
+  GraspPlanResult r;
+  r.ferrari_canny = std::numeric_limits<double>::quiet_NaN();
+  const Eigen::MatrixXd& positions = candidates.positions();
+  const Eigen::MatrixXd& normals = candidates.normals();
+  const WrenchMatrix& edge_w = candidates.edge_wrenches();
+  const WrenchMatrix& normal_w = candidates.normal_wrenches();
+  const int count = candidates.size();
+  const int n = o.fingers;
+  const int m = o.wrenches.edges;
+
+  // Degenerate inputs: a status, not a long fruitless search.
+  if (count < n) {
+    return no_grasp(r, NoGraspReason::kTooFewCandidates,
+                    "only " + std::to_string(count) + " candidate points for " + std::to_string(n) +
+                        " fingers");
+  }
+  if (!non_aligned(positions, o.alignment_tolerance)) {
+    return no_grasp(r, NoGraspReason::kAlignedCandidates,
+                    "all candidate points lie on one line: no three non-aligned fingertips (prop. 18)");
+  }
+  {
+    // If some direction d has d . l < 0 for every cone edge l of every candidate, no combination
+    // of contact forces can push along d: force closure is impossible. The mean outward normal
+    // is the natural d (flat patch, all normals parallel).
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (int i = 0; i < count; ++i) mean += normals.row(i).transpose();
+    if (mean.norm() > 1e-9 * count) {
+      mean.normalize();
+      const double most = (mean.transpose() * edge_w.topRows<3>()).maxCoeff();
+      if (most < 0.0) {
+        return no_grasp(r, NoGraspReason::kOneSidedCones,
+                        "every friction cone points away from the mean normal (all normals nearly "
+                        "parallel, e.g. a flat handle): no force-closure grasp exists");
+      }
+    }
+  }
+
+  GraspRandom rng(o.seed);
+  const int nmax = o.nmax > 0 ? o.nmax : count;
+  const double spacing2 = o.min_spacing * o.min_spacing;
+  std::vector<int> first(static_cast<std::size_t>(n - 1));
+  Eigen::MatrixXd first_points(n - 1, 3);
+  WrenchMatrix first_w(6, (n - 1) * m);
+  WrenchMatrix full_w(6, n * m);
+  bool have_best = false;
+  double best_quality = -std::numeric_limits<double>::infinity();
+  bool done = false;
+  bool out_of_time = false;
+
+  auto spaced = [&](int candidate, int upto) {
+    for (int k = 0; k < upto; ++k) {
+      const int other = first[static_cast<std::size_t>(k)];
+      if (other == candidate) return false;
+      if (spacing2 > 0.0 && (positions.row(other) - positions.row(candidate)).squaredNorm() < spacing2)
+        return false;
+    }
+    return true;
+  };
+  auto time_up = [&]() {
+    if (o.time_budget_ms > 0.0 && ms_since(start) > o.time_budget_ms) out_of_time = true;
+    return out_of_time;
+  };
+
+  while (!done && r.first_draws < o.max_first_draws && r.nth_tests < o.max_nth_tests && !time_up()) {
+    ++r.first_draws;
+    // Rand_Na_Fingers (4.4): n-1 distinct, spaced, non-aligned candidates.
+    bool ok = true;
+    for (int k = 0; k < n - 1 && ok; ++k) {
+      const int c = static_cast<int>(rng.index(static_cast<std::uint64_t>(count)));
+      ok = spaced(c, k);
+      first[static_cast<std::size_t>(k)] = c;
+      first_points.row(k) = positions.row(c);
+    }
+    if (!ok || !non_aligned(first_points, o.alignment_tolerance)) {
+      ++r.rejected_geometry;
+      continue;
+    }
+    for (int k = 0; k < n - 1; ++k) {
+      first_w.middleCols(k * m, m) = edge_w.middleCols(first[static_cast<std::size_t>(k)] * m, m);
+    }
+    // Find_Basis and quality(L_basis) (4.5.2); the classic planner needs them only for a threshold.
+    const bool need_bases = o.method == ForceClosureMethod::kNew || o.quality_threshold > 0.0;
+    NewForceClosureOptions test_options = o.new_test;
+    if (o.method == ForceClosureMethod::kClassic) test_options.best_basis_only = true;  // quality(L) only
+    const NewForceClosureTest test = need_bases ? NewForceClosureTest(first_w, test_options)
+                                                : NewForceClosureTest(WrenchMatrix(6, 0), test_options);
+    if (need_bases && (test.bases().empty() || test.quality() < o.quality_threshold)) {
+      ++(test.bases().empty() ? r.rejected_geometry : r.rejected_threshold);
+      continue;
+    }
+    // 5.2.2: x < alpha -> one nth finger then re-draw; otherwise up to nmax (ntry <= nmax, 4.4).
+    const int tries = rng.uniform() < o.alpha ? 1 : nmax;
+    for (int t = 0; t < tries && !done; ++t) {
+      if (r.nth_tests >= o.max_nth_tests || ((r.nth_tests & 63) == 0 && time_up())) break;
+      const int j = static_cast<int>(rng.index(static_cast<std::uint64_t>(count)));  // Rand_Finger
+      if (!spaced(j, n - 1)) {
+        ++r.rejected_geometry;
+        continue;
+      }
+      ++r.nth_tests;
+      bool fc = false;
+      ForceClosureCertificate cert;
+      double quality = std::numeric_limits<double>::quiet_NaN();
+      if (o.method == ForceClosureMethod::kNew) {
+        NewForceClosureOutcome out;
+        int gamma_edge = WrenchId::kNormalWrench;
+        const auto normal_col = normal_w.col(j);
+        const auto edge_cols = edge_w.middleCols(j * m, m);
+        switch (o.new_test.nth_wrenches) {
+          case NthFingerWrenches::kNormal:
+            out = test.test(normal_col);
+            break;
+          case NthFingerWrenches::kEdges:
+            out = test.test(edge_cols);
+            gamma_edge = out.gamma;
+            break;
+          case NthFingerWrenches::kNormalAndEdges:
+            out = test.test(normal_col);
+            if (!out.accepted) {
+              out = test.test(edge_cols);
+              gamma_edge = out.gamma;
+            }
+            break;
+        }
+        fc = out.accepted;
+        if (fc) {
+          const WrenchBasis& basis = test.bases()[static_cast<std::size_t>(out.basis)];
+          for (int i = 0; i < 6; ++i) {
+            const int col = basis.columns[static_cast<std::size_t>(i)];
+            cert.basis[static_cast<std::size_t>(i)] = WrenchId{col / m, col % m};
+          }
+          cert.gamma = WrenchId{n - 1, gamma_edge};
+          cert.coefficients = out.coefficients;
+        }
+      } else {
+        full_w.leftCols((n - 1) * m) = first_w;
+        full_w.rightCols(m) = edge_w.middleCols(j * m, m);
+        const HullForceClosureResult h = hull_force_closure(full_w, o.hull);
+        fc = h.force_closure;
+        quality = h.quality;
+      }
+      if (!fc) continue;
+      ++r.grasps_found;
+      if (std::isnan(quality) && (o.compute_quality || o.best_of > 1)) {
+        full_w.leftCols((n - 1) * m) = first_w;
+        full_w.rightCols(m) = edge_w.middleCols(j * m, m);
+        quality = hull_force_closure(full_w, o.hull).quality;
+      }
+      if (!have_best || (!std::isnan(quality) && quality > best_quality)) {
+        have_best = true;
+        best_quality = quality;
+        r.candidate_indices.assign(first.begin(), first.end());
+        r.candidate_indices.push_back(j);
+        r.has_certificate = o.method == ForceClosureMethod::kNew;
+        r.certificate = cert;
+        r.ferrari_canny = quality;
+        r.basis_quality = need_bases ? test.quality() : 0.0;
+      }
+      if (r.grasps_found >= o.best_of) done = true;
+      break;  // a found grasp ends this draw of n-1 fingers
+    }
+  }
+  r.elapsed_ms = ms_since(start);
+
+  if (!have_best) {
+    std::ostringstream why;
+    why << "no force-closure grasp within the budget (" << r.first_draws << " draws of "
+        << n - 1 << " fingers, " << r.nth_tests << " nth-finger tests, " << r.elapsed_ms
+        << " ms" << (out_of_time ? ", time budget reached" : "") << ")";
+    return no_grasp(r, NoGraspReason::kBudgetExhausted, why.str());
+  }
+  r.status = GraspStatus::kForceClosure;
+  r.reason = NoGraspReason::kNone;
+  for (const int index : r.candidate_indices) {
+    r.contacts.emplace_back(positions.row(index).transpose(), normals.row(index).transpose(),
+                            candidates.part());
+  }
+  return r;
+}
+
+const char* to_string(GraspStatus status) {
+  switch (status) {
+    case GraspStatus::kForceClosure: return "FORCE_CLOSURE";
+    case GraspStatus::kNoGrasp: return "NO_GRASP";
+  }
+  return "UNKNOWN";
+}
+
+const char* to_string(NoGraspReason reason) {
+  switch (reason) {
+    case NoGraspReason::kNone: return "NONE";
+    case NoGraspReason::kTooFewCandidates: return "TOO_FEW_CANDIDATES";
+    case NoGraspReason::kAlignedCandidates: return "ALIGNED_CANDIDATES";
+    case NoGraspReason::kOneSidedCones: return "ONE_SIDED_CONES";
+    case NoGraspReason::kBudgetExhausted: return "BUDGET_EXHAUSTED";
+  }
+  return "UNKNOWN";
+}
+
+}  // namespace gbc

@@ -1,0 +1,120 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "grasp/contact.h"
+#include "grasp/contact_wrenches.h"
+#include "grasp/force_closure_certificate.h"
+#include "grasp/grasp_candidates.h"
+#include "grasp/hull_force_closure.h"
+#include "grasp/new_force_closure.h"
+
+namespace gbc {
+
+/// Which force-closure test decides whether an nth finger completes the grasp.
+enum class ForceClosureMethod {
+  kNew,      ///< prop. 21 on the bases of the first n-1 fingers (sufficient, certified)
+  kClassic,  ///< origin strictly inside the qhull hull of all n m primitive wrenches (complete)
+};
+
+/// Options of plan_grasp: the algorithms of thesis 4.4 (random n-1 fingers, ntry / nmax),
+/// 4.5.2 (threshold on the eq. 4.29 quality of the n-1 fingers) and 5.2.2 (alpha).
+struct GraspPlannerOptions {
+  int fingers = 4;                              ///< n (>= 4, thesis 4.3.2)
+  WrenchOptions wrenches;                       ///< mu, cone edges m, torque scale
+  ForceClosureMethod method = ForceClosureMethod::kNew;  ///< test of the nth finger
+  NewForceClosureOptions new_test;              ///< nth-finger wrenches, bases, tolerance (kNew)
+  HullForceClosureOptions hull;                 ///< tolerances of the classic test and of the reported quality
+  double quality_threshold = 0.0;               ///< Th: re-draw the n-1 fingers while their eq. 4.29 quality is below (0: no constraint, Th0)
+  double alpha = 0.9;                           ///< after drawing n-1 fingers: with probability alpha try ONE nth finger, otherwise up to nmax (5.2.2; 0.9 was the thesis' best at Th0)
+  int nmax = 0;                                 ///< nth fingers tried with the same n-1 fingers in the "many" branch (ntry <= nmax, 4.4; Npoints in 5.2.2); 0: the number of candidates
+  int best_of = 1;                              ///< K: 1 returns the first force-closure grasp; K > 1 the best of the first K by Ferrari-Canny quality
+  double min_spacing = 0.0;                     ///< minimum distance between fingertips, m (finger width)
+  double alignment_tolerance = 0.05;            ///< n-1 fingers count as aligned when every one lies within this fraction of the span from the line through the farthest pair (prop. 18)
+  std::int64_t max_nth_tests = 1000000;         ///< attempt budget: nth-finger tests in total
+  std::int64_t max_first_draws = 1000000;       ///< attempt budget: draws of the n-1 fingers
+  double time_budget_ms = 2000.0;               ///< wall-clock budget, ms (<= 0: none)
+  std::uint64_t seed = 1;                       ///< same seed, same candidates, same options: same grasp
+  bool compute_quality = true;                  ///< compute the Ferrari-Canny quality of the result (one qhull call; always done when best_of > 1)
+  int part = -1;                                ///< part label written into the contacts (the matrix overload only)
+};
+
+/// Outcome of plan_grasp. Expected failures are a status with a reason, never an exception.
+enum class GraspStatus {
+  kForceClosure,  ///< a force-closure grasp was found
+  kNoGrasp,       ///< none: see why / reason
+};
+
+/// Why there is no grasp.
+enum class NoGraspReason {
+  kNone,                ///< there is a grasp
+  kTooFewCandidates,    ///< fewer candidate points than fingers (after spacing)
+  kAlignedCandidates,   ///< all candidates (nearly) on one line: no three non-aligned fingers (prop. 18)
+  kOneSidedCones,       ///< every friction cone lies in one open half-space (all normals nearly parallel, e.g. a flat handle): force closure impossible
+  kBudgetExhausted,     ///< attempts or time ran out before a force-closure grasp
+};
+
+/// Result of plan_grasp, with diagnostics.
+struct GraspPlanResult {
+  GraspStatus status = GraspStatus::kNoGrasp;   ///< found or not
+  NoGraspReason reason = NoGraspReason::kNone;  ///< why not
+  std::string why;                              ///< one human sentence (empty on success)
+  std::vector<int> candidate_indices;           ///< rows of the candidate arrays used, nth finger last
+  std::vector<Contact> contacts;                ///< the fingertips, same order
+  bool has_certificate = false;                 ///< true for kNew grasps
+  ForceClosureCertificate certificate;          ///< prop. 21 proof (finger ids index `contacts`)
+  double ferrari_canny = 0.0;                   ///< largest-ball quality of all n m primitive wrenches (NaN when not computed)
+  double basis_quality = 0.0;                   ///< eq. 4.29 quality(L) of the first n-1 fingers
+  // Diagnostics.
+  std::int64_t first_draws = 0;          ///< n-1 finger sets drawn (including rejected ones)
+  std::int64_t rejected_geometry = 0;    ///< draws rejected for spacing or alignment
+  std::int64_t rejected_threshold = 0;   ///< draws rejected by the quality threshold
+  std::int64_t nth_tests = 0;            ///< force-closure tests of an nth finger
+  int grasps_found = 0;                  ///< force-closure grasps seen (<= best_of)
+  double elapsed_ms = 0.0;               ///< wall-clock time of the search
+};
+
+/// Plans an n-finger force-closure grasp on candidate contact points (e.g. the vertices of the
+/// handle part with their outward normals), by the randomised search of thesis 4.4 / 4.5.2 / 5.2.2:
+///  1. draw n-1 distinct candidates uniformly, spaced by min_spacing and non-aligned;
+///  2. enumerate their rank-6 wrench bases; re-draw while quality(L) < quality_threshold;
+///  3. with probability alpha test one random nth finger, otherwise up to nmax of them;
+///  4. stop at the first force-closure grasp (or keep the best of best_of by Ferrari-Canny).
+/// The n-1 fingers are not checked for force closure themselves (the thesis excludes such
+/// draws in its experiments); that would only make the nth finger easier, never unsound.
+///
+/// @param positions      #C x 3 candidate points, metres, object frame.
+/// @param normals        #C x 3 outward normals (any positive length).
+/// @param center_of_mass torque reference, metres (volume centroid of the whole object).
+/// @param options        see GraspPlannerOptions.
+/// @throws std::invalid_argument on mismatched or non-finite arrays, zero normals, or invalid
+///         options (the message names the field and value).
+GraspPlanResult plan_grasp(const Eigen::Ref<const Eigen::MatrixXd>& positions,
+                           const Eigen::Ref<const Eigen::MatrixXd>& normals,
+                           const Eigen::Vector3d& center_of_mass,
+                           const GraspPlannerOptions& options = {});
+
+/// The same search on candidates whose wrenches are already computed (what a benchmark or a
+/// service planning many grasps on one part should call: the per-candidate set-up is not repeated).
+/// @param candidates candidate points, normals and wrenches; their wrench options and part label
+///                   are used, and options.wrenches must equal them.
+/// @throws std::invalid_argument on invalid options or when options.wrenches differs from
+///         candidates.wrench_options().
+GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlannerOptions& options = {});
+
+/// Throws std::invalid_argument naming the field for invalid planner options.
+void check_grasp_planner_options(const GraspPlannerOptions& options);
+
+/// True when the points are not all within tolerance * span of the line through their two
+/// farthest points (non-aligned in the sense of prop. 20, with a tolerance). Beyond 16 points the
+/// line runs from the first point to the point farthest from it (O(k) instead of O(k^2)).
+/// @param points k x 3, metres; @param tolerance fraction of the span.
+bool non_aligned(const Eigen::Ref<const Eigen::MatrixXd>& points, double tolerance);
+
+const char* to_string(GraspStatus status);
+const char* to_string(NoGraspReason reason);
+
+}  // namespace gbc

@@ -1,0 +1,202 @@
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <Eigen/QR>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include "grasp/contact.h"
+#include "grasp/contact_wrenches.h"
+#include "grasp/new_force_closure.h"
+#include "grasp/wrench_basis.h"
+
+namespace gbc {
+namespace {
+
+Eigen::Vector3d random_unit(std::mt19937_64& rng) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  return Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+}
+
+TEST(ContactTest, NormalisesAndRejectsBadData) {
+  const Contact c(Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(0, 0, 2), 4);
+  EXPECT_NEAR((c.normal() - Eigen::Vector3d(0, 0, 1)).norm(), 0.0, 1e-15);
+  EXPECT_EQ(c.part(), 4);
+  EXPECT_THROW(Contact(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 0)), std::invalid_argument);
+  EXPECT_THROW(Contact(Eigen::Vector3d(NAN, 0, 0), Eigen::Vector3d(0, 0, 1)), std::invalid_argument);
+}
+
+TEST(FrictionConeTest, EdgesAreUnitInwardAtTheConeHalfAngle) {
+  std::mt19937_64 rng(3);
+  for (int m : {3, 4, 7}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      const Eigen::Vector3d n = random_unit(rng);
+      WrenchOptions o;
+      o.mu = 0.3 + 0.1 * trial / 20.0;
+      o.edges = m;
+      const Eigen::Matrix3Xd l = friction_cone_edges(n, o);
+      ASSERT_EQ(l.cols(), m);
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (int j = 0; j < m; ++j) {
+        EXPECT_NEAR(l.col(j).norm(), 1.0, 1e-12);
+        EXPECT_NEAR(std::acos(-l.col(j).dot(n)), std::atan(o.mu), 1e-12);  // into the object
+        sum += l.col(j);
+      }
+      // Evenly spread around -n: their sum points along -n.
+      EXPECT_NEAR(sum.normalized().dot(-n), 1.0, 1e-12);
+    }
+  }
+}
+
+TEST(FrictionConeTest, InvalidOptionsThrow) {
+  WrenchOptions o;
+  o.edges = 2;
+  EXPECT_THROW(friction_cone_edges(Eigen::Vector3d::UnitZ(), o), std::invalid_argument);
+  o.edges = 3;
+  o.mu = 0.0;
+  EXPECT_THROW(friction_cone_edges(Eigen::Vector3d::UnitZ(), o), std::invalid_argument);
+  o.mu = 0.5;
+  o.torque_length = -1.0;
+  EXPECT_THROW(check_wrench_options(o), std::invalid_argument);
+}
+
+TEST(PrimitiveWrenchTest, TorqueAboutTheCentreOfMassWithOptionalScale) {
+  const Contact c(Eigen::Vector3d(1.0, 2.0, 0.5), Eigen::Vector3d(0.2, 0.3, 1.0));
+  const Eigen::Vector3d com(0.1, -0.2, 0.3);
+  WrenchOptions o;
+  const WrenchMatrix w = contact_wrenches(c, com, o);
+  const Eigen::Matrix3Xd l = friction_cone_edges(c.normal(), o);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_NEAR((w.col(j).head<3>() - l.col(j)).norm(), 0.0, 1e-14);
+    EXPECT_NEAR((w.col(j).tail<3>() - (c.position() - com).cross(l.col(j))).norm(), 0.0, 1e-14);
+  }
+  o.torque_length = 2.0;
+  const WrenchMatrix ws = contact_wrenches(c, com, o);
+  EXPECT_NEAR((ws.bottomRows<3>() * 2.0 - w.bottomRows<3>()).norm(), 0.0, 1e-14);
+  EXPECT_NEAR((ws.topRows<3>() - w.topRows<3>()).norm(), 0.0, 1e-14);
+}
+
+TEST(PrimitiveWrenchTest, NormalWrenchIsAStrictlyPositiveCombinationOfTheEdges) {
+  const Contact c(Eigen::Vector3d(0.3, -0.1, 0.2), Eigen::Vector3d(-0.4, 0.8, 0.1));
+  const WrenchOptions o;
+  const WrenchMatrix w = contact_wrenches(c, Eigen::Vector3d::Zero(), o);
+  const Wrench g = normal_wrench(c, Eigen::Vector3d::Zero(), o);
+  const Eigen::Vector3d lambda = w.colPivHouseholderQr().solve(g);
+  EXPECT_NEAR((w * lambda - g).norm(), 0.0, 1e-12);
+  EXPECT_GT(lambda.minCoeff(), 0.0);
+}
+
+TEST(WrenchBasisTest, RegularSimplexScoresOne) {
+  // Vertices e_i - e_7 of the standard simplex in R^7 have Gram matrix I + J (edges sqrt 2);
+  // its Cholesky factor gives six 6-D vectors forming, with the origin, a regular 6-simplex.
+  const Eigen::Matrix<double, 6, 6> gram =
+      Eigen::Matrix<double, 6, 6>::Identity() + Eigen::Matrix<double, 6, 6>::Ones();
+  const Eigen::Matrix<double, 6, 6> l = gram.llt().matrixL();
+  const Eigen::Matrix<double, 6, 6> b = l.transpose();  // columns with Gram b^T b = gram
+  EXPECT_NEAR(simplex_quality(b), 1.0, 1e-12);
+  EXPECT_NEAR(simplex_quality(3.7 * b), 1.0, 1e-12);  // scale invariant
+  // A flattened simplex scores less.
+  Eigen::Matrix<double, 6, 6> flat = b;
+  flat.row(5) *= 0.1;
+  EXPECT_LT(simplex_quality(flat), 0.2);
+  EXPECT_GT(simplex_quality(flat), 0.0);
+}
+
+TEST(WrenchBasisTest, AtMostEightyFourBasesForThreeFingersBestFirst) {
+  const WrenchOptions o;
+  const std::vector<Contact> fingers{Contact({1, 0, 0}, {1, 0, 0}), Contact({0, 1, 0}, {0, 1, 0}),
+                                     Contact({0, 0, 1}, {0, 0, 1})};
+  const WrenchMatrix w = grasp_wrench_matrix(fingers, Eigen::Vector3d::Zero(), o);
+  ASSERT_EQ(w.cols(), 9);
+  const std::vector<WrenchBasis> bases = enumerate_wrench_bases(w);
+  EXPECT_GT(bases.size(), 0u);
+  EXPECT_LE(bases.size(), 84u);
+  for (std::size_t i = 1; i < bases.size(); ++i) EXPECT_GE(bases[i - 1].quality, bases[i].quality);
+  for (const WrenchBasis& b : bases) {
+    EXPECT_NEAR((b.inverse * b.matrix - Eigen::Matrix<double, 6, 6>::Identity()).norm(), 0.0, 1e-8);
+    EXPECT_GT(b.quality, 0.0);
+    EXPECT_LE(b.quality, 1.0 + 1e-12);
+    // The Laplace-expansion determinant and quality match the direct ones.
+    EXPECT_NEAR(b.determinant, b.matrix.determinant(), 1e-12 * std::abs(b.matrix.determinant()) + 1e-15);
+    EXPECT_NEAR(b.quality, simplex_quality(b.matrix), 1e-12);
+  }
+  EXPECT_DOUBLE_EQ(basis_set_quality(bases), bases.front().quality);
+}
+
+// Prop. 18: wrenches of three aligned contacts are at most of rank 5, whatever the normals.
+TEST(WrenchBasisTest, ThreeAlignedContactsNeverGiveRankSix) {
+  std::mt19937_64 rng(18);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 500; ++trial) {
+    const Eigen::Vector3d a(u(rng), u(rng), u(rng));
+    const Eigen::Vector3d d = random_unit(rng);
+    std::vector<Contact> fingers;
+    for (int k = 0; k < 3; ++k) fingers.emplace_back(a + u(rng) * d, random_unit(rng));
+    WrenchOptions o;
+    o.edges = 3 + trial % 4;
+    const WrenchMatrix w = grasp_wrench_matrix(fingers, Eigen::Vector3d(u(rng), u(rng), u(rng)), o);
+    EXPECT_LE(wrench_rank(w, 1e-9), 5) << "trial " << trial;
+    if (o.edges == 3) {
+      EXPECT_TRUE(enumerate_wrench_bases(w).empty()) << "trial " << trial;
+    }
+  }
+}
+
+// Prop. 20: wrenches of three non-aligned contacts are of rank 6, whatever the normals.
+TEST(WrenchBasisTest, ThreeNonAlignedContactsAlwaysGiveRankSix) {
+  std::mt19937_64 rng(20);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 500; ++trial) {
+    std::vector<Contact> fingers;
+    for (int k = 0; k < 3; ++k) fingers.emplace_back(Eigen::Vector3d(u(rng), u(rng), u(rng)), random_unit(rng));
+    const Eigen::Vector3d e1 = fingers[1].position() - fingers[0].position();
+    const Eigen::Vector3d e2 = fingers[2].position() - fingers[0].position();
+    if (e1.cross(e2).norm() < 0.05 * e1.norm() * e2.norm()) continue;  // too close to aligned
+    const WrenchOptions o;
+    const WrenchMatrix w = grasp_wrench_matrix(fingers, Eigen::Vector3d::Zero(), o);
+    EXPECT_EQ(wrench_rank(w, 1e-9), 6) << "trial " << trial;
+    EXPECT_FALSE(enumerate_wrench_bases(w).empty()) << "trial " << trial;
+  }
+}
+
+Contact on_unit_sphere(const Eigen::Vector3d& direction) {
+  return Contact(direction.normalized(), direction);
+}
+
+TEST(NewForceClosureTest, AcceptsAStrictlyNegativeCombinationOnly) {
+  // Three fingers at vertices of a regular tetrahedron inscribed in the unit sphere; the fourth
+  // at its last vertex completes a force-closure grasp.
+  const WrenchOptions o;
+  const Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  const std::vector<Contact> first{on_unit_sphere({1, 1, 1}), on_unit_sphere({1, -1, -1}),
+                                   on_unit_sphere({-1, 1, -1})};
+  const NewForceClosureTest test(grasp_wrench_matrix(first, c, o));
+  ASSERT_FALSE(test.bases().empty());
+  const Contact opposite = on_unit_sphere({-1, -1, 1});
+  const NewForceClosureOutcome yes = test.test(nth_finger_wrenches(
+      contact_wrenches(opposite, c, o), normal_wrench(opposite, c, o), NthFingerWrenches::kNormalAndEdges));
+  EXPECT_TRUE(yes.accepted);
+  EXPECT_LT(yes.coefficients.maxCoeff(), 0.0);
+
+  // Four fingers within 20 degrees of the north pole: every cone edge pushes down (mu = 0.5 is
+  // 26.6 degrees < 70), so nothing resists an upward pull: never force closure.
+  const std::vector<Contact> cap{on_unit_sphere({0.3, 0, 1}), on_unit_sphere({-0.15, 0.26, 1}),
+                                 on_unit_sphere({-0.15, -0.26, 1})};
+  const NewForceClosureTest cap_test(grasp_wrench_matrix(cap, c, o));
+  ASSERT_FALSE(cap_test.bases().empty());
+  const Contact pole = on_unit_sphere({0.05, 0.05, 1});
+  const NewForceClosureOutcome no = cap_test.test(nth_finger_wrenches(
+      contact_wrenches(pole, c, o), normal_wrench(pole, c, o), NthFingerWrenches::kNormalAndEdges));
+  EXPECT_FALSE(no.accepted);
+  EXPECT_EQ(no.products, 4 * static_cast<int>(cap_test.bases().size()));
+  EXPECT_TRUE(strictly_negative(-Wrench::Ones(), 1e-6));
+  Wrench almost = -Wrench::Ones();
+  almost(2) = -1e-9;
+  EXPECT_FALSE(strictly_negative(almost, 1e-6));
+}
+
+}  // namespace
+}  // namespace gbc

@@ -1,0 +1,213 @@
+#include "grasp/grasp_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "grasp/grasp_random.h"
+#include "mesh/mass_properties.h"
+#include "mesh/vertex_normals.h"
+#include "shapes/named_objects.h"
+#include "shapes/uv_sphere.h"
+
+namespace gbc {
+namespace {
+
+struct Candidates {
+  Eigen::MatrixXd positions;
+  Eigen::MatrixXd normals;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  double length = 0.0;
+};
+
+Candidates sphere_candidates() {
+  const TriangleMesh sphere = make_uv_sphere(0.05, 20, 40);
+  Candidates c;
+  c.positions = sphere.vertices();
+  c.normals = compute_vertex_normals(sphere.vertices(), sphere.faces());
+  c.com = compute_mass_properties(sphere.vertices(), sphere.faces()).centroid;
+  c.length = 0.05;
+  return c;
+}
+
+const SyntheticObject& mug() {
+  static const SyntheticObject object = [] {
+    SyntheticObjectOptions o;
+    o.target_vertices = 3000;
+    return make_named_object("mug", o);
+  }();
+  return object;
+}
+
+Candidates mug_handle_candidates() {
+  const SyntheticObject& object = mug();
+  const Eigen::MatrixXd& v = object.mesh.vertices();
+  const Eigen::MatrixXd n = compute_vertex_normals(v, object.mesh.faces());
+  Candidates c;
+  int count = 0;
+  for (Eigen::Index i = 0; i < v.rows(); ++i) count += object.vertex_labels(i) == 1;
+  c.positions.resize(count, 3);
+  c.normals.resize(count, 3);
+  int k = 0;
+  for (Eigen::Index i = 0; i < v.rows(); ++i) {
+    if (object.vertex_labels(i) != 1) continue;
+    c.positions.row(k) = v.row(i);
+    c.normals.row(k++) = n.row(i);
+  }
+  c.com = compute_mass_properties(v, object.mesh.faces()).centroid;
+  c.length = characteristic_length(v, c.com);
+  return c;
+}
+
+TEST(GraspRandomTest, DrawsAreInRangeAndReproducible) {
+  GraspRandom a(42);
+  GraspRandom b(42);
+  for (int i = 0; i < 1000; ++i) {
+    const double u = a.uniform();
+    EXPECT_EQ(u, b.uniform());
+    EXPECT_GE(u, 0.0);
+    EXPECT_LT(u, 1.0);
+    const std::uint64_t k = a.index(7);
+    EXPECT_EQ(k, b.index(7));
+    EXPECT_LT(k, 7u);
+  }
+}
+
+TEST(GraspPlannerTest, SameSeedSameGrasp) {
+  const Candidates c = sphere_candidates();
+  GraspPlannerOptions o;
+  o.wrenches.torque_length = c.length;
+  o.seed = 11;
+  const GraspPlanResult a = plan_grasp(c.positions, c.normals, c.com, o);
+  const GraspPlanResult b = plan_grasp(c.positions, c.normals, c.com, o);
+  ASSERT_EQ(a.status, GraspStatus::kForceClosure) << a.why;
+  EXPECT_EQ(a.candidate_indices, b.candidate_indices);
+  EXPECT_EQ(a.nth_tests, b.nth_tests);
+  EXPECT_EQ(a.first_draws, b.first_draws);
+  EXPECT_GT(a.ferrari_canny, 0.0);  // force closure by the complete test too
+  o.seed = 12;
+  const GraspPlanResult d = plan_grasp(c.positions, c.normals, c.com, o);
+  EXPECT_NE(a.candidate_indices, d.candidate_indices);
+}
+
+TEST(GraspPlannerTest, ClassicMethodAndThresholdAlsoFindGrasps) {
+  const Candidates c = sphere_candidates();
+  GraspPlannerOptions o;
+  o.wrenches.torque_length = c.length;
+  o.method = ForceClosureMethod::kClassic;
+  const GraspPlanResult classic = plan_grasp(c.positions, c.normals, c.com, o);
+  ASSERT_EQ(classic.status, GraspStatus::kForceClosure) << classic.why;
+  EXPECT_FALSE(classic.has_certificate);
+  EXPECT_GT(classic.ferrari_canny, 0.0);
+  o.method = ForceClosureMethod::kNew;
+  o.quality_threshold = 0.05;
+  o.alpha = 0.0;  // algorithm 4.4: up to nmax nth fingers per draw
+  o.nmax = 50;
+  const GraspPlanResult strict = plan_grasp(c.positions, c.normals, c.com, o);
+  ASSERT_EQ(strict.status, GraspStatus::kForceClosure) << strict.why;
+  EXPECT_GE(strict.basis_quality, 0.05);
+}
+
+TEST(GraspPlannerTest, BestOfKIsAtLeastAsGoodAsTheFirst) {
+  const Candidates c = sphere_candidates();
+  GraspPlannerOptions o;
+  o.wrenches.torque_length = c.length;
+  o.seed = 5;
+  const GraspPlanResult first = plan_grasp(c.positions, c.normals, c.com, o);
+  o.best_of = 10;
+  const GraspPlanResult best = plan_grasp(c.positions, c.normals, c.com, o);
+  ASSERT_EQ(best.status, GraspStatus::kForceClosure);
+  EXPECT_EQ(best.grasps_found, 10);
+  EXPECT_GE(best.ferrari_canny, first.ferrari_canny);
+}
+
+TEST(GraspPlannerTest, MugHandleGivesACertifiedSpacedGraspOnTheHandle) {
+  const Candidates c = mug_handle_candidates();
+  ASSERT_GT(c.positions.rows(), 50);
+  GraspPlannerOptions o;
+  o.wrenches.torque_length = c.length;
+  o.min_spacing = 0.01;  // 10 mm fingertips
+  o.part = 1;
+  o.new_test.nth_wrenches = NthFingerWrenches::kNormalAndEdges;
+  const GraspPlanResult r = plan_grasp(c.positions, c.normals, c.com, o);
+  ASSERT_EQ(r.status, GraspStatus::kForceClosure) << r.why;
+  ASSERT_EQ(r.contacts.size(), 4u);
+  for (std::size_t i = 0; i < r.contacts.size(); ++i) {
+    EXPECT_EQ(r.contacts[i].part(), 1);
+    for (std::size_t j = i + 1; j < r.contacts.size(); ++j) {
+      EXPECT_GE((r.contacts[i].position() - r.contacts[j].position()).norm(), 0.01);
+    }
+  }
+  const CertificateCheck check = verify_certificate(r.contacts, c.com, o.wrenches, r.certificate);
+  EXPECT_TRUE(check.valid) << check.reason;
+  EXPECT_GT(r.ferrari_canny, 0.0);
+}
+
+TEST(GraspPlannerTest, FewerCandidatesThanFingersIsAStatus) {
+  const Candidates c = sphere_candidates();
+  const GraspPlanResult r =
+      plan_grasp(c.positions.topRows(3), c.normals.topRows(3), c.com, GraspPlannerOptions{});
+  EXPECT_EQ(r.status, GraspStatus::kNoGrasp);
+  EXPECT_EQ(r.reason, NoGraspReason::kTooFewCandidates);
+  EXPECT_FALSE(r.why.empty());
+}
+
+TEST(GraspPlannerTest, FlatHandleWithParallelNormalsIsAStatus) {
+  Eigen::MatrixXd p(100, 3);
+  Eigen::MatrixXd n(100, 3);
+  for (int i = 0; i < 100; ++i) {
+    p.row(i) << 0.01 * (i % 10), 0.01 * (i / 10), 0.0;
+    n.row(i) << 0.0, 0.0, 1.0;
+  }
+  const GraspPlanResult r = plan_grasp(p, n, Eigen::Vector3d(0.05, 0.05, -0.01), GraspPlannerOptions{});
+  EXPECT_EQ(r.status, GraspStatus::kNoGrasp);
+  EXPECT_EQ(r.reason, NoGraspReason::kOneSidedCones);
+}
+
+TEST(GraspPlannerTest, AlignedCandidatesAreAStatus) {
+  Eigen::MatrixXd p(20, 3);
+  Eigen::MatrixXd n(20, 3);
+  for (int i = 0; i < 20; ++i) {
+    p.row(i) << 0.01 * i, 0.0, 0.0;
+    n.row(i) << 0.0, std::cos(i), std::sin(i);
+  }
+  const GraspPlanResult r = plan_grasp(p, n, Eigen::Vector3d::Zero(), GraspPlannerOptions{});
+  EXPECT_EQ(r.reason, NoGraspReason::kAlignedCandidates);
+}
+
+TEST(GraspPlannerTest, ExhaustedBudgetIsAStatus) {
+  // Four candidates clustered on one cap of the sphere: never force closure.
+  const Candidates c = sphere_candidates();
+  Eigen::MatrixXd p = c.positions.topRows(45);  // north pole and the first ring
+  Eigen::MatrixXd n = c.normals.topRows(45);
+  GraspPlannerOptions o;
+  o.max_nth_tests = 2000;
+  const GraspPlanResult r = plan_grasp(p, n, c.com, o);
+  EXPECT_EQ(r.status, GraspStatus::kNoGrasp);
+  EXPECT_TRUE(r.reason == NoGraspReason::kBudgetExhausted || r.reason == NoGraspReason::kOneSidedCones)
+      << to_string(r.reason);
+}
+
+TEST(GraspPlannerTest, InvalidInputThrowsNamingTheValue) {
+  const Candidates c = sphere_candidates();
+  GraspPlannerOptions o;
+  o.fingers = 3;
+  EXPECT_THROW(plan_grasp(c.positions, c.normals, c.com, o), std::invalid_argument);
+  o = GraspPlannerOptions{};
+  o.alpha = 1.5;
+  try {
+    plan_grasp(c.positions, c.normals, c.com, o);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("alpha"), std::string::npos);
+  }
+  Eigen::MatrixXd bad = c.normals;
+  bad.row(3).setZero();
+  EXPECT_THROW(plan_grasp(c.positions, bad, c.com, GraspPlannerOptions{}), std::invalid_argument);
+  EXPECT_THROW(plan_grasp(c.positions, c.normals.leftCols(2), c.com, GraspPlannerOptions{}),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gbc
