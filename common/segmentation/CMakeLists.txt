@@ -4,6 +4,7 @@ target_sources(gbc_common PRIVATE
   mesh_segmentation.cpp
   region_merging.cpp
   segmentation_steps.cpp
+  patch_features.cpp
   chen_segmentation.cpp
   zhang_segmentation.cpp
   surface_closest_point.cpp

@@ -117,6 +117,14 @@ std::string to_json(const MeshSegmentation& s, double length_scale) {
       d.hyperbolic_vertices, d.concave_vertices, d.components, d.concaveness_spread);
   out << buffer;
   std::snprintf(buffer, sizeof buffer,
+                "\"patch_radius\": %.9g, \"patch_samples\": %d, \"mean_patch_vertices\": %.6g, "
+                "\"incoherent_vertices\": %d, \"boundary_area_fraction\": %.6g, \"rings_narrowed\": %d, "
+                "\"noise_fallback\": %s, ",
+                d.patch_radius * length_scale, d.patch_samples, d.mean_patch_vertices,
+                d.incoherent_vertices, d.boundary_area_fraction, d.rings_narrowed,
+                d.noise_fallback ? "true" : "false");
+  out << buffer;
+  std::snprintf(buffer, sizeof buffer,
                 "\"regions_before_merging\": %d, \"regions_after_merging\": %d, \"merges\": %d, "
                 "\"seconds_features\": %.6f, \"seconds_regions\": %.6f, \"seconds_merging\": "
                 "%.6f, \"seconds_total\": %.6f}}",

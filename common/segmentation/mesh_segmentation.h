@@ -23,9 +23,17 @@ struct PartAdjacency {
 /// What a segmentation run did, for logs and benchmarks.
 struct SegmentationDiagnostics {
   std::string method;                 ///< "chen" or "zhang"
-  int rings = 0;                      ///< neighbourhood ring count the features used
+  int rings = 0;                      ///< neighbourhood ring count the features used (0: the geodesic radius patch)
+  double patch_radius = 0.0;          ///< m, radius patch: the largest per-component radius used (0 with rings)
+  int patch_samples = 0;              ///< radius patch: vertices the patch features were evaluated at
+  double mean_patch_vertices = 0.0;   ///< radius patch: mean vertices per patch
+  int incoherent_vertices = 0;        ///< radius patch: vertices whose concaveness was void (patch wraps a thin part)
   bool rings_from_density = false;    ///< true when the ring count was chosen from the mesh density
   double concaveness_spread = 0.0;    ///< median absolute deviation of d_s / (k r) at the ring count used (a noise level)
+  double boundary_area_fraction = 0.0; ///< fraction of the surface area the boundary vertices cover
+  bool noise_fallback = false;        ///< true when the density rule's rings gave way to the radius patch (boundary too wide even at one ring)
+  bool patch_curvature_from_fit = false;  ///< radius patch: curvature from the quadric fit
+  int rings_narrowed = 0;             ///< rings taken off the density rule because the boundary covered too much (see max_boundary_fraction)
   int boundary_vertices = 0;          ///< vertices marked boundary (plateau) before growing / erosion
   int hyperbolic_vertices = 0;        ///< of them, marked by the curvature test
   int concave_vertices = 0;           ///< of them, marked by the concaveness test (Chen only)

@@ -35,6 +35,10 @@ MeshSegmentation segment_zhang(const Eigen::Ref<const Eigen::MatrixXd>& vertices
     throw std::invalid_argument("segment_zhang: min_part_area_fraction must be in [0, 1), got " +
                                 std::to_string(options.min_part_area_fraction));
   }
+  if (options.boundary_dilation < 0 || options.boundary_dilation > 16) {
+    throw std::invalid_argument("segment_zhang: boundary_dilation must be in [0, 16], got " +
+                                std::to_string(options.boundary_dilation));
+  }
   if (faces.rows() == 0 || vertices.rows() == 0) {
     throw std::invalid_argument("segment_zhang: the mesh is empty (" +
                                 std::to_string(vertices.rows()) + " vertices, " +
@@ -61,8 +65,19 @@ MeshSegmentation segment_zhang(const Eigen::Ref<const Eigen::MatrixXd>& vertices
     const double r2 = radius(v) * radius(v);
     if (-curvature.curvature(v) * r2 > options.curvature_threshold) is_boundary[static_cast<size_t>(v)] = 1;
   }
+  d.hyperbolic_vertices = static_cast<int>(std::count(is_boundary.begin(), is_boundary.end(), 1));
+  // A crease that runs through triangles leaves hyperbolic vertices on alternate sides with
+  // gaps between them; growing the boundary by a ring closes the cut (thesis 3.5.1.3: the
+  // boundary must separate the seeds of different parts).
+  for (int ring = 0; ring < options.boundary_dilation; ++ring) {
+    std::vector<unsigned char> grown_boundary = is_boundary;
+    for (int v = 0; v < n; ++v) {
+      if (!is_boundary[static_cast<size_t>(v)]) continue;
+      for (int u : adjacency.neighbours(v)) grown_boundary[static_cast<size_t>(u)] = 1;
+    }
+    is_boundary.swap(grown_boundary);
+  }
   d.boundary_vertices = static_cast<int>(std::count(is_boundary.begin(), is_boundary.end(), 1));
-  d.hyperbolic_vertices = d.boundary_vertices;
   std::vector<int> component;
   d.components = segmentation_detail::label_components(adjacency, component);
   std::vector<int> labels;

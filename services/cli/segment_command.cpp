@@ -67,7 +67,9 @@ int run_segment(const std::vector<std::string>& args) {
   double total = 0.0;
   for (const MeshPart& p : s.parts) total += p.area;
   std::cout << loaded.report.file << ": " << s.num_parts() << " part(s) by " << d.method << " ("
-            << d.rings << "-ring" << (d.rings_from_density ? " from density" : "") << ", "
+            << (d.rings > 0 ? std::to_string(d.rings) + "-ring" + (d.rings_from_density ? " from density" : "")
+                            : "patch radius " + std::to_string(d.patch_radius * file_units_per_metre) + " (file units)")
+            << ", "
             << d.boundary_vertices << " boundary vertices, " << d.regions_before_merging
             << " regions before merging) in " << d.seconds_total << " s\n";
   for (int i = 0; i < s.num_parts(); ++i) {

@@ -11,7 +11,7 @@
 
 namespace gbc::cli {
 
-/// Declares --method, --rings, --min-part, --concave, --curvature on `cmd`.
+/// Declares --method, --rings, --radius, --coherence, --min-part, --concave, --curvature on `cmd`.
 void add_segment_options(CommandLine& cmd);
 
 /// Runs the chosen method with the parsed options.

@@ -2,6 +2,7 @@
 gbc_add_test(segmentation_metrics_test SOURCES segmentation_metrics_test.cpp)
 gbc_add_test(region_merging_test SOURCES region_merging_test.cpp)
 gbc_add_test(surface_closest_point_test SOURCES surface_closest_point_test.cpp)
+gbc_add_test(patch_features_test SOURCES patch_features_test.cpp)
 gbc_add_test(chen_segmentation_test SOURCES chen_segmentation_test.cpp)
 gbc_add_test(zhang_segmentation_test SOURCES zhang_segmentation_test.cpp)
 gbc_add_test(segmentation_benchmark_test SOURCES segmentation_benchmark_test.cpp)

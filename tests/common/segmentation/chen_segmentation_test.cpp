@@ -69,9 +69,12 @@ TEST(ChenSegmentation, UnchangedAtHalfAndDoubleResolution) {
 
 // Issue 3 asks for the same parts under 0.5 % Gaussian noise. Read as sigma = 0.5 % of the
 // bounding-box diagonal along the normals (0.6-1.5 mm here, a third to half an edge length),
-// it does not hold yet: Chen's per-vertex concaveness flickers everywhere and merging leaves
-// 20-27 parts (segmentation_bench prints the table; 0.05 % holds on all but the spoon).
-// Disabled rather than loosened; see the closing note of issue 3.
+// it holds only in part: the rings shatter into 20-27 parts; the noise fallback (radius patch,
+// quadric-fit curvature) restores 7 of the 11 objects, which ones depending on the draw: with
+// this seed (11) the hammer, screwdriver, spoon and pan still fail, with segmentation_bench's
+// (7) the 2,500-vertex spheres and the wine glass lose a junction and the thin screwdriver and
+// spoon over-segment (7, 27 parts); segmentation_bench
+// --noise-only prints the table. Disabled rather than loosened; see the closing note of issue 3.
 TEST(ChenSegmentation, DISABLED_UnchangedUnderHalfPercentNoise) {
   for (const std::string& name : list_named_objects()) {
     const SyntheticObject o = make_named_object(name);
@@ -79,6 +82,44 @@ TEST(ChenSegmentation, DISABLED_UnchangedUnderHalfPercentNoise) {
         o.mesh.vertices(), o.mesh.faces(), 0.005 * diagonal(o.mesh.vertices()), NoiseDirection::kNormal, 11);
     expect_ground_truth(name + " 0.5 % noise", noisy, o.mesh.faces(), o);
   }
+}
+
+TEST(ChenSegmentation, NoisyMugFallsBackToTheRadiusPatchAndKeepsItsParts) {
+  const SyntheticObject o = make_named_object("mug");
+  const Eigen::MatrixXd noisy = add_gaussian_noise(
+      o.mesh.vertices(), o.mesh.faces(), 0.005 * diagonal(o.mesh.vertices()), NoiseDirection::kNormal, 11);
+  const MeshSegmentation s = segment_chen(noisy, o.mesh.faces());
+  EXPECT_TRUE(s.diagnostics.noise_fallback);
+  EXPECT_GT(s.diagnostics.patch_radius, 0.0);
+  EXPECT_EQ(s.num_parts(), 2);
+  EXPECT_GE(rand_index(s.vertex_labels, o.vertex_labels), 0.95);
+  // Without the fallback the one-ring leaves most of the surface boundary and shatters.
+  ChenSegmentationOptions rings_only;
+  rings_only.noise_fallback = false;
+  const MeshSegmentation r = segment_chen(noisy, o.mesh.faces(), rings_only);
+  EXPECT_GT(r.diagnostics.boundary_area_fraction, rings_only.max_boundary_fraction);
+  EXPECT_GT(r.num_parts(), 2);
+}
+
+TEST(ChenSegmentation, RadiusPatchGivesEverySyntheticObjectItsParts) {
+  ChenSegmentationOptions options;
+  options.neighbourhood = ChenNeighbourhood::kRadiusPatch;
+  for (const std::string& name : list_named_objects()) {
+    const SyntheticObject o = make_named_object(name);
+    const MeshSegmentation s = segment_chen(o.mesh.vertices(), o.mesh.faces(), options);
+    EXPECT_EQ(s.diagnostics.rings, 0) << name;
+    EXPECT_EQ(s.num_parts(), static_cast<int>(o.part_names.size())) << name;
+    EXPECT_GE(rand_index(s.vertex_labels, o.vertex_labels), 0.95) << name;
+  }
+}
+
+TEST(ChenSegmentation, CleanObjectsKeepTheDensityRings) {
+  const SyntheticObject o = make_named_object("three_spheres_19000");
+  const MeshSegmentation s = segment_chen(o.mesh.vertices(), o.mesh.faces());
+  EXPECT_EQ(s.diagnostics.rings, 2);
+  EXPECT_EQ(s.diagnostics.rings_narrowed, 0);
+  EXPECT_FALSE(s.diagnostics.noise_fallback);
+  EXPECT_LT(s.diagnostics.boundary_area_fraction, 0.5);
 }
 
 TEST(ChenSegmentation, DenseMugAndBottleStillGiveTwoParts) {

@@ -1,10 +1,13 @@
 // Segmentation benchmark table: every synthetic object under resolution changes, noise,
 // rotation and scaling, Chen and Zhang; three spheres at the thesis' resolutions; dense
 // ~200k-vertex mug and bottle. Prints parts, Rand index against the generator labels and time.
-// Usage: segmentation_bench [--quick] [--dense-only]
+// Usage: segmentation_bench [--quick] [--dense-only] [--noise-only] [--patch] [--radius F]
+//        [--coherence C] [--fit-curvature] [--rings K] [--no-curvature]
+// (the options override ChenSegmentationOptions' defaults, to compare settings)
 #include <Eigen/Geometry>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -19,6 +22,8 @@ namespace {
 
 using namespace gbc;
 
+ChenSegmentationOptions chen_options;
+
 double diagonal(const Eigen::MatrixXd& v) {
   return (v.colwise().maxCoeff() - v.colwise().minCoeff()).norm();
 }
@@ -26,39 +31,61 @@ double diagonal(const Eigen::MatrixXd& v) {
 void row(const char* name, const char* variant, const Eigen::MatrixXd& v, const Eigen::MatrixXi& f,
          const Eigen::VectorXi& truth, int truth_parts) {
   const auto t0 = std::chrono::steady_clock::now();
-  const MeshSegmentation chen = segment_chen(v, f);
+  const MeshSegmentation chen = segment_chen(v, f, chen_options);
   const double tc = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const auto t1 = std::chrono::steady_clock::now();
   const MeshSegmentation zhang = segment_zhang(v, f);
   const double tz = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-  std::printf("%-20s %-10s %7d %5d | %2d %5d %3d %6.3f %6.4f %6.3f | %2d %5d %6.3f %6.3f\n", name,
+  std::printf("%-20s %-10s %7d %5d | %2d %5d %3d %6.3f %6.4f %6.3f | %2d %5d %6.3f %6.3f | %6d %6d %5.3f\n", name,
               variant, static_cast<int>(v.rows()), truth_parts, chen.num_parts(),
               chen.diagnostics.regions_before_merging, chen.diagnostics.rings, chen.diagnostics.concaveness_spread,
               rand_index(chen.vertex_labels, truth), tc, zhang.num_parts(),
-              zhang.diagnostics.regions_before_merging, rand_index(zhang.vertex_labels, truth), tz);
+              zhang.diagnostics.regions_before_merging, rand_index(zhang.vertex_labels, truth), tz,
+              chen.diagnostics.concave_vertices, chen.diagnostics.hyperbolic_vertices,
+              chen.diagnostics.boundary_area_fraction);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-  const bool dense_only = argc > 1 && std::strcmp(argv[1], "--dense-only") == 0;
-  std::printf("%-20s %-10s %7s %5s | %-33s | %s\n", "object", "variant", "verts", "truth",
-              "chen: parts regions rings RI s", "zhang: parts regions RI s");
+  bool quick = false, dense_only = false, noise_only = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (a == "--quick") quick = true;
+    else if (a == "--dense-only") dense_only = true;
+    else if (a == "--noise-only") noise_only = true;
+    else if (a == "--no-curvature") chen_options.use_curvature = false;
+    else if (a == "--no-fallback") chen_options.noise_fallback = false;
+    else if (a == "--fit-curvature") chen_options.curvature_from_fit = true;
+    else if (a == "--saddle-balance" && has_value) chen_options.saddle_balance = std::atof(argv[++i]);
+    else if (a == "--radius" && has_value) chen_options.patch_radius_fraction = std::atof(argv[++i]);
+    else if (a == "--coherence" && has_value) chen_options.min_coherence = std::atof(argv[++i]);
+    else if (a == "--patch") chen_options.neighbourhood = ChenNeighbourhood::kRadiusPatch;
+    else if (a == "--rings" && has_value) chen_options.rings = std::atoi(argv[++i]);
+    else {
+      std::fprintf(stderr, "segmentation_bench: unknown argument %s\n", a.c_str());
+      return 2;
+    }
+  }
+  std::printf("%-20s %-10s %7s %5s | %-40s | %s\n", "object", "variant", "verts", "truth",
+              "chen: parts regions rings spread RI s", "zhang: parts regions RI s | chen: concave hyperbolic boundary-area");
   if (!dense_only) {
     for (const std::string& name : list_named_objects()) {
       const SyntheticObject o = make_named_object(name);
       const int truth_parts = static_cast<int>(o.part_names.size());
       const Eigen::MatrixXd& v = o.mesh.vertices();
       const Eigen::MatrixXi& f = o.mesh.faces();
-      row(name.c_str(), "default", v, f, o.vertex_labels, truth_parts);
+      if (!noise_only) row(name.c_str(), "default", v, f, o.vertex_labels, truth_parts);
       if (quick) continue;
-      for (double level : {0.0005, 0.001, 0.005}) {  // sigma as a fraction of the bbox diagonal
+      for (double level : {0.0005, 0.001, 0.005}) {
+        if (noise_only && level != 0.005) continue;  // sigma as a fraction of the bbox diagonal
         const Eigen::MatrixXd noisy = add_gaussian_noise(v, f, level * diagonal(v), NoiseDirection::kNormal, 7);
         char variant[32];
         std::snprintf(variant, sizeof variant, "noise%.2f%%", 100 * level);
         row(name.c_str(), variant, noisy, f, o.vertex_labels, truth_parts);
       }
+      if (noise_only) continue;
       const Eigen::MatrixXd rotated =
           v * Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix().transpose();
       row(name.c_str(), "rot+x1000", rotated * 1000.0, f, o.vertex_labels, truth_parts);
@@ -72,7 +99,7 @@ int main(int argc, char** argv) {
       }
     }
   }
-  if (quick) return 0;
+  if (quick || noise_only) return 0;
   for (const char* name : {"mug", "bottle"}) {
     SyntheticObjectOptions opt;
     opt.target_vertices = 200000;

@@ -48,9 +48,9 @@ TEST(SegmentationBenchmark, ReadsLabelledPointCloudAndLabelLines) {
 // Optional: the six workshop tools of ../shared (skips when absent). Checks the closing-note
 // targets of issue 3 per tool: no over-segmentation (parts over 2 % of the area at least the
 // ground truth's and at most two more) and the mean Rand index >= 0.97.
-// Disabled, not loosened: at the density rule's 3 rings the Hammer (58k vertices of CAD fans)
-// gives 8 parts over 2 % (3 allowed + 2); the mean Rand index (0.977) holds. See issue 3's note.
-TEST(SegmentationBenchmark, DISABLED_WorkshopToolsMeanRandIndexAndNoOverSegmentation) {
+// The Hammer (58k vertices of CAD fans) gets 3 rings from the density rule, which make 88 % of
+// it boundary and 8 parts over 2 %; segment_chen's max_boundary_fraction narrows it to 2.
+TEST(SegmentationBenchmark, WorkshopToolsMeanRandIndexAndNoOverSegmentation) {
   const std::string dir = kShared + "/data/workshop-tools";
   if (!std::filesystem::exists(dir)) GTEST_SKIP() << dir << " absent";
   double sum = 0.0;

@@ -12,10 +12,11 @@ namespace gbc {
 namespace {
 
 // The thesis (5.1.1, fig. 5.2) reports Zhang failing at high resolution on the three spheres.
-// This test records what our implementation does at the three resolutions (printed) and checks
-// only that the result is well formed: on these marching-tetrahedra meshes the creases run
-// through triangles, the one-ring hyperbolic vertices do not close a boundary loop and Zhang
-// leaves one part at every resolution (see the closing note of issue 3).
+// This test records what our implementation does at the three resolutions (printed). On these
+// marching-tetrahedra meshes the creases run through triangles and the one-ring hyperbolic
+// vertices do not close a loop by themselves (Zhang as published, boundary_dilation 0, leaves
+// one part everywhere); dilated by one ring they do at 2,500 vertices (three parts), while at
+// 5,000 and 19,000 the one-ring deficits fade and the junctions stay open, as the thesis says.
 TEST(ZhangSegmentation, ThreeSpheresBehaviourAtThreeResolutionsIsReported) {
   for (const char* name : {"three_spheres_2500", "three_spheres_5000", "three_spheres_19000"}) {
     const SyntheticObject o = make_named_object(name);
@@ -28,6 +29,8 @@ TEST(ZhangSegmentation, ThreeSpheresBehaviourAtThreeResolutionsIsReported) {
     EXPECT_GE(s.vertex_labels.minCoeff(), 0);
     EXPECT_LT(s.vertex_labels.maxCoeff(), s.num_parts());
   }
+  const SyntheticObject coarse = make_named_object("three_spheres_2500");
+  EXPECT_EQ(segment_zhang(coarse.mesh.vertices(), coarse.mesh.faces()).num_parts(), 3);
 }
 
 TEST(ZhangSegmentation, ConvexSphereIsOnePart) {
@@ -53,6 +56,9 @@ TEST(ZhangSegmentation, BadOptionsThrow) {
   ZhangSegmentationOptions o;
   o.min_part_area_fraction = 2.0;
   EXPECT_THROW(segment_zhang(sphere.vertices(), sphere.faces(), o), std::invalid_argument);
+  ZhangSegmentationOptions d;
+  d.boundary_dilation = -1;
+  EXPECT_THROW(segment_zhang(sphere.vertices(), sphere.faces(), d), std::invalid_argument);
 }
 
 }  // namespace
