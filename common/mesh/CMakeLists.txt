@@ -12,4 +12,5 @@ target_sources(gbc_common PRIVATE
   mesh_report.cpp
   load_mesh.cpp
   write_ply.cpp
+  read_labeled_ply.cpp
 )

@@ -24,7 +24,8 @@ struct Shape {
 
 /// x^y for x >= 0 (0 for x ~ 0, where every use here has y >= 1/1.9 > 0 and a vanishing
 /// derivative); on jets both x and y may carry derivatives.
-inline double power(double x, double y) { return x <= 1e-300 ? 0.0 : std::pow(x, y); }
+/// On doubles exp(y log x): about twice as fast as std::pow, relative error ~ |y log x| ulp.
+inline double power(double x, double y) { return x <= 1e-300 ? 0.0 : std::exp(y * std::log(x)); }
 template <class T>
 T power(const T& x, const T& y) {
   if (value_of(x) <= 1e-300) return T(0.0);
@@ -91,13 +92,16 @@ T canonical_radial_scale(const T& x, const T& y, const T& z, const Shape<T>& s) 
   w = w * w;
   const double m = std::max({value_of(u), value_of(v), value_of(w)});
   if (m <= 0.0) return T(0.0);
-  const T& big = value_of(u) == m ? u : (value_of(v) == m ? v : w);
-  const T scale2 = big;  // (max |c_i / a_i|)^2
-  u = u / scale2;
-  v = v / scale2;
-  w = w / scale2;
-  const T cross = power(u, 1.0 / s.e2) + power(v, 1.0 / s.e2);
-  const T f = power(cross, s.e2 / s.e1) + power(w, 1.0 / s.e1);
+  const int which = value_of(u) == m ? 0 : (value_of(v) == m ? 1 : 2);
+  const T scale2 = which == 0 ? u : (which == 1 ? v : w);  // (max |c_i / a_i|)^2
+  // The largest ratio is exactly 1 after the division (with zero derivative), and so is its
+  // power: skipping it saves one of the five powers, the cost of this function.
+  const T inv_e2 = 1.0 / s.e2;
+  const T pu = which == 0 ? T(1.0) : power(u / scale2, inv_e2);
+  const T pv = which == 1 ? T(1.0) : power(v / scale2, inv_e2);
+  const T cross = pu + pv;
+  const T pw = which == 2 ? T(1.0) : power(w / scale2, 1.0 / s.e1);
+  const T f = power(cross, s.e2 / s.e1) + pw;
   using std::sqrt;
   return sqrt(scale2) * power(f, 0.5 * s.e1);
 }

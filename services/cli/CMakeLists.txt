@@ -7,6 +7,7 @@ add_executable(gbc
   segment_options.cpp
   segment_command.cpp
   eval_seg_command.cpp
+  fit_command.cpp
 )
 target_include_directories(gbc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json 3 REQUIRED)

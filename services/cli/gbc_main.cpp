@@ -21,6 +21,7 @@ const Subcommand kSubcommands[] = {
     {"generate", "write a synthetic object with its ground-truth part labels", gbc::cli::run_generate},
     {"segment", "cut a mesh into parts at its concavities (Chen & Georganas, Zhang)", gbc::cli::run_segment},
     {"eval-seg", "score the segmenter against human part labels", gbc::cli::run_eval_seg},
+    {"fit", "fit a superquadric (tapering, bending) to every part of a labelled PLY", gbc::cli::run_fit},
 };
 
 void print_overview(std::ostream& out) {

@@ -11,5 +11,6 @@ int run_inspect(const std::vector<std::string>& args);
 int run_generate(const std::vector<std::string>& args);
 int run_segment(const std::vector<std::string>& args);
 int run_eval_seg(const std::vector<std::string>& args);
+int run_fit(const std::vector<std::string>& args);
 
 }  // namespace gbc::cli
