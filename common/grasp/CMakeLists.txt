@@ -1,6 +1,7 @@
 # Sources of common/grasp (explicit list): contacts, wrenches, force-closure tests, certificate,
 # synthesis. qhull (reentrant) is on the product path, linked privately.
 find_package(Qhull REQUIRED CONFIG)
+find_package(yaml-cpp REQUIRED)  # hand models (deploy/hands/*.yaml)
 target_sources(gbc_common PRIVATE
   contact.cpp
   contact_wrenches.cpp
@@ -11,5 +12,7 @@ target_sources(gbc_common PRIVATE
   grasp_random.cpp
   grasp_candidates.cpp
   grasp_planner.cpp
+  hand_model.cpp
+  hand_grasp.cpp
 )
-target_link_libraries(gbc_common PRIVATE Qhull::qhull_r)
+target_link_libraries(gbc_common PRIVATE Qhull::qhull_r yaml-cpp)

@@ -1,5 +1,6 @@
 #include "grasp/grasp_planner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -124,6 +125,34 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
   const int n = o.fingers;
   const int m = o.wrenches.edges;
 
+  // Hand reach (5.3.2): finger k draws only from its own list; the nth finger from the last.
+  const std::vector<std::vector<int>>& reach = o.finger_candidates;
+  if (!reach.empty()) {
+    if (static_cast<int>(reach.size()) != n) {
+      throw std::invalid_argument("GraspPlannerOptions: finger_candidates must hold one list per finger (" +
+                                  std::to_string(n) + "), got " + std::to_string(reach.size()));
+    }
+    for (std::size_t k = 0; k < reach.size(); ++k) {
+      for (const int c : reach[k]) {
+        if (c < 0 || c >= count) {
+          throw std::invalid_argument("GraspPlannerOptions: finger_candidates[" + std::to_string(k) +
+                                      "] holds row " + std::to_string(c) + ", outside [0, " +
+                                      std::to_string(count) + ")");
+        }
+      }
+      if (reach[k].empty()) {
+        return no_grasp(r, NoGraspReason::kOutOfReach,
+                        "finger " + std::to_string(k) + " reaches no candidate point");
+      }
+    }
+  }
+  // Rand_Finger within finger k's reach (every candidate without a hand model).
+  auto draw = [&](GraspRandom& random, int finger) {
+    if (reach.empty()) return static_cast<int>(random.index(static_cast<std::uint64_t>(count)));
+    const std::vector<int>& own = reach[static_cast<std::size_t>(finger)];
+    return own[static_cast<std::size_t>(random.index(static_cast<std::uint64_t>(own.size())))];
+  };
+
   // Degenerate inputs: a status, not a long fruitless search.
   if (count < n) {
     return no_grasp(r, NoGraspReason::kTooFewCandidates,
@@ -137,12 +166,25 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
   {
     // If some direction d has d . l < 0 for every cone edge l of every candidate, no combination
     // of contact forces can push along d: force closure is impossible. The mean outward normal
-    // is the natural d (flat patch, all normals parallel).
+    // is the natural d (flat patch, all normals parallel). With a hand, only the candidates some
+    // finger reaches count (a hand spanning too little of a large handle).
+    std::vector<char> used(static_cast<std::size_t>(count), reach.empty() ? 1 : 0);
+    for (const std::vector<int>& own : reach)
+      for (const int c : own) used[static_cast<std::size_t>(c)] = 1;
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (int i = 0; i < count; ++i) mean += normals.row(i).transpose();
-    if (mean.norm() > 1e-9 * count) {
+    int used_count = 0;
+    for (int i = 0; i < count; ++i) {
+      if (!used[static_cast<std::size_t>(i)]) continue;
+      mean += normals.row(i).transpose();
+      ++used_count;
+    }
+    if (mean.norm() > 1e-9 * used_count) {
       mean.normalize();
-      const double most = (mean.transpose() * edge_w.topRows<3>()).maxCoeff();
+      double most = -std::numeric_limits<double>::infinity();
+      for (int i = 0; i < count; ++i) {
+        if (!used[static_cast<std::size_t>(i)]) continue;
+        most = std::max(most, (mean.transpose() * edge_w.block(0, i * m, 3, m)).maxCoeff());
+      }
       if (most < 0.0) {
         return no_grasp(r, NoGraspReason::kOneSidedCones,
                         "every friction cone points away from the mean normal (all normals nearly "
@@ -152,7 +194,9 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
   }
 
   GraspRandom rng(o.seed);
-  const int nmax = o.nmax > 0 ? o.nmax : count;
+  const int nmax = o.nmax > 0 ? o.nmax
+                 : reach.empty() ? count
+                                 : static_cast<int>(reach.back().size());
   const double spacing2 = o.min_spacing * o.min_spacing;
   std::vector<int> first(static_cast<std::size_t>(n - 1));
   Eigen::MatrixXd first_points(n - 1, 3);
@@ -182,7 +226,7 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
     // Rand_Na_Fingers (4.4): n-1 distinct, spaced, non-aligned candidates.
     bool ok = true;
     for (int k = 0; k < n - 1 && ok; ++k) {
-      const int c = static_cast<int>(rng.index(static_cast<std::uint64_t>(count)));
+      const int c = draw(rng, k);
       ok = spaced(c, k);
       first[static_cast<std::size_t>(k)] = c;
       first_points.row(k) = positions.row(c);
@@ -208,7 +252,7 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
     const int tries = rng.uniform() < o.alpha ? 1 : nmax;
     for (int t = 0; t < tries && !done; ++t) {
       if (r.nth_tests >= o.max_nth_tests || ((r.nth_tests & 63) == 0 && time_up())) break;
-      const int j = static_cast<int>(rng.index(static_cast<std::uint64_t>(count)));  // Rand_Finger
+      const int j = draw(rng, n - 1);  // Rand_Finger (within the nth finger's reach)
       if (!spaced(j, n - 1)) {
         ++r.rejected_geometry;
         continue;
@@ -309,6 +353,7 @@ const char* to_string(NoGraspReason reason) {
     case NoGraspReason::kAlignedCandidates: return "ALIGNED_CANDIDATES";
     case NoGraspReason::kOneSidedCones: return "ONE_SIDED_CONES";
     case NoGraspReason::kBudgetExhausted: return "BUDGET_EXHAUSTED";
+    case NoGraspReason::kOutOfReach: return "OUT_OF_REACH";
   }
   return "UNKNOWN";
 }

@@ -21,14 +21,14 @@ enum class ForceClosureMethod {
 };
 
 /// Options of plan_grasp: the algorithms of thesis 4.4 (random n-1 fingers, ntry / nmax),
-/// 4.5.2 (threshold on the eq. 4.29 quality of the n-1 fingers) and 5.2.2 (alpha).
+/// 4.5.2 (threshold on the basis quality of the n-1 fingers, new_test.basis.measure) and 5.2.2 (alpha).
 struct GraspPlannerOptions {
   int fingers = 4;                              ///< n (>= 4, thesis 4.3.2)
   WrenchOptions wrenches;                       ///< mu, cone edges m, torque scale
   ForceClosureMethod method = ForceClosureMethod::kNew;  ///< test of the nth finger
   NewForceClosureOptions new_test;              ///< nth-finger wrenches, bases, tolerance (kNew)
   HullForceClosureOptions hull;                 ///< tolerances of the classic test and of the reported quality
-  double quality_threshold = 0.0;               ///< Th: re-draw the n-1 fingers while their eq. 4.29 quality is below (0: no constraint, Th0)
+  double quality_threshold = 0.0;               ///< Th: re-draw the n-1 fingers while their quality(L) (new_test.basis.measure) is below (0: no constraint, Th0)
   double alpha = 0.9;                           ///< after drawing n-1 fingers: with probability alpha try ONE nth finger, otherwise up to nmax (5.2.2; 0.9 was the thesis' best at Th0)
   int nmax = 0;                                 ///< nth fingers tried with the same n-1 fingers in the "many" branch (ntry <= nmax, 4.4; Npoints in 5.2.2); 0: the number of candidates
   int best_of = 1;                              ///< K: 1 returns the first force-closure grasp; K > 1 the best of the first K by Ferrari-Canny quality
@@ -40,6 +40,7 @@ struct GraspPlannerOptions {
   std::uint64_t seed = 1;                       ///< same seed, same candidates, same options: same grasp
   bool compute_quality = true;                  ///< compute the Ferrari-Canny quality of the result (one qhull call; always done when best_of > 1)
   int part = -1;                                ///< part label written into the contacts (the matrix overload only)
+  std::vector<std::vector<int>> finger_candidates;  ///< hand reach (5.3.2): per finger, nth last, the candidate rows it may touch; empty: every finger may touch every candidate
 };
 
 /// Outcome of plan_grasp. Expected failures are a status with a reason, never an exception.
@@ -55,6 +56,7 @@ enum class NoGraspReason {
   kAlignedCandidates,   ///< all candidates (nearly) on one line: no three non-aligned fingers (prop. 18)
   kOneSidedCones,       ///< every friction cone lies in one open half-space (all normals nearly parallel, e.g. a flat handle): force closure impossible
   kBudgetExhausted,     ///< attempts or time ran out before a force-closure grasp
+  kOutOfReach,          ///< some finger's reach (finger_candidates, hand model) holds no candidate, or no placement of the hand reaches the handle
 };
 
 /// Result of plan_grasp, with diagnostics.
@@ -67,7 +69,7 @@ struct GraspPlanResult {
   bool has_certificate = false;                 ///< true for kNew grasps
   ForceClosureCertificate certificate;          ///< prop. 21 proof (finger ids index `contacts`)
   double ferrari_canny = 0.0;                   ///< largest-ball quality of all n m primitive wrenches (NaN when not computed)
-  double basis_quality = 0.0;                   ///< eq. 4.29 quality(L) of the first n-1 fingers
+  double basis_quality = 0.0;                   ///< quality(L) of the first n-1 fingers (new_test.basis.measure)
   // Diagnostics.
   std::int64_t first_draws = 0;          ///< n-1 finger sets drawn (including rejected ones)
   std::int64_t rejected_geometry = 0;    ///< draws rejected for spacing or alignment

@@ -20,7 +20,7 @@ struct NewForceClosureOptions {
   NthFingerWrenches nth_wrenches = NthFingerWrenches::kNormal;  ///< wrenches of the nth finger tried as gamma
   bool best_basis_only = false;      ///< true: only the eq. 4.29 best basis (5.2.2 rapidity test, one 6x6 product per gamma); false: every basis (5.2.1)
   double tolerance = 1e-6;           ///< accept when min_i(-beta_i) > tolerance * (1 + sum_i |beta_i|): every coefficient of the normalised zero combination (1, -beta) / (1 + sum |beta|) of the 7 wrenches exceeds it (strict, with a margin above the LP reference's 1e-7)
-  WrenchBasisOptions basis;          ///< rank threshold of the bases
+  WrenchBasisOptions basis;          ///< rank threshold of the bases and the quality measure that orders them
 };
 
 /// Outcome of one candidate.
@@ -48,9 +48,9 @@ class NewForceClosureTest {
   explicit NewForceClosureTest(const Eigen::Ref<const WrenchMatrix>& first_wrenches,
                                const NewForceClosureOptions& options = {});
 
-  /// The rank-6 bases, best eq. 4.29 quality first; empty if the fingers are (nearly) aligned.
+  /// The rank-6 bases, best quality first (options.basis.measure); empty if the fingers are (nearly) aligned.
   const std::vector<WrenchBasis>& bases() const { return bases_; }
-  /// quality(L) (4.5.2): the best basis' eq. 4.29 quality; 0 without bases.
+  /// quality(L) (4.5.2): the best basis' quality (options.basis.measure); 0 without bases.
   double quality() const { return basis_set_quality(bases_); }
   const NewForceClosureOptions& options() const { return options_; }
 

@@ -135,6 +135,7 @@ struct Scored {
   int six;  // index into plan.sixes
   double determinant;
   double hadamard_ratio;
+  double simplex_volume;
   double quality;
 };
 
@@ -173,7 +174,7 @@ std::vector<WrenchBasis> enumerate_wrench_bases(const Eigen::Ref<const WrenchMat
   const double beta = 8.0 / std::sqrt(7.0);
   const bool best_only = options.max_bases == 1;
   std::vector<Scored> kept;
-  Scored best{-1, 0.0, 0.0, -1.0};
+  Scored best{-1, 0.0, 0.0, 0.0, -1.0};
   for (std::size_t s = 0; s < plan.sixes.size(); ++s) {
     const auto& c = plan.sixes[s];
     double norm_product = 1.0;
@@ -194,7 +195,9 @@ std::vector<WrenchBasis> enumerate_wrench_bases(const Eigen::Ref<const WrenchMat
       h2 = std::max(h2, norm[ci] * norm[ci]);
       for (int j = i + 1; j < 6; ++j) h2 = std::max(h2, dist2[ci * k + static_cast<std::size_t>(c[j])]);
     }
-    const Scored scored{static_cast<int>(s), det, ratio, std::abs(det) * beta / (h2 * h2 * h2)};
+    const double simplex_volume = std::abs(det) * beta / (h2 * h2 * h2);
+    const Scored scored{static_cast<int>(s), det, ratio, simplex_volume,
+                        options.measure == BasisQuality::kSimplexVolume ? simplex_volume : ratio};
     if (best_only) {
       if (scored.quality > best.quality) best = scored;
     } else {
@@ -219,6 +222,7 @@ std::vector<WrenchBasis> enumerate_wrench_bases(const Eigen::Ref<const WrenchMat
     basis.inverse = invert6(basis.matrix);
     basis.determinant = kept[b].determinant;
     basis.hadamard_ratio = kept[b].hadamard_ratio;
+    basis.simplex_volume = kept[b].simplex_volume;
     basis.quality = kept[b].quality;
   }
   return bases;

@@ -6,6 +6,8 @@ find_library(GLPK_LIBRARY glpk)
 gbc_add_test(grasp_mechanics_test SOURCES grasp_mechanics_test.cpp)
 gbc_add_test(force_closure_certificate_test SOURCES force_closure_certificate_test.cpp)
 gbc_add_test(grasp_planner_test SOURCES grasp_planner_test.cpp)
+gbc_add_test(hand_model_test SOURCES hand_model_test.cpp)
+target_compile_definitions(hand_model_test PRIVATE GBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(GLPK_INCLUDE_DIR AND GLPK_LIBRARY)
   add_library(gbc_grasp_lp STATIC lp_force_closure.cpp)

@@ -118,8 +118,8 @@ void completeness(Object& o, int triples, std::uint64_t seed, Totals& totals) {
   const int count = static_cast<int>(o.positions.rows());
   GraspRandom rng(seed);
   struct Row {
-    double q;
-    int classic, lp, fresh, edges, best;
+    double q, q_simplex;  // quality(L): normalised volume (default) and eq. 4.29 as printed
+    int classic, lp, fresh, edges, best, best_simplex;
   };
   std::vector<Row> rows;
   std::vector<double> t_hull, t_lp, t_new, t_edges, t_best, t_setup;
@@ -143,7 +143,11 @@ void completeness(Object& o, int triples, std::uint64_t seed, Totals& totals) {
     NewForceClosureOptions best_options;
     best_options.best_basis_only = true;
     const NewForceClosureTest best(first, best_options);
-    Row row{test.quality(), 0, 0, 0, 0, 0};
+    best_options.basis.measure = BasisQuality::kSimplexVolume;
+    const NewForceClosureTest best_simplex(first, best_options);
+    double q_simplex = 0.0;
+    for (const WrenchBasis& b : test.bases()) q_simplex = std::max(q_simplex, b.simplex_volume);
+    Row row{test.quality(), q_simplex, 0, 0, 0, 0, 0, 0};
     std::vector<char> fresh(static_cast<std::size_t>(count)), edges(fresh.size()), bst(fresh.size());
     // The new tests, timed over the whole vertex loop (a test is tens of ns: timing each call
     // would measure the clock).
@@ -175,6 +179,7 @@ void completeness(Object& o, int triples, std::uint64_t seed, Totals& totals) {
       row.fresh += fresh[d];
       row.edges += edges[d];
       row.best += bst[d];
+      row.best_simplex += best_simplex.test(o.normal.col(d)).accepted;
       totals.new_not_lp += fresh[d] && !lp.force_closure;
       totals.edges_not_lp += edges[d] && !lp.force_closure;
       if ((fresh[d] || edges[d] || bst[d]) && !lp.force_closure) {
@@ -204,29 +209,39 @@ void completeness(Object& o, int triples, std::uint64_t seed, Totals& totals) {
     }
     rows.push_back(row);
   }
-  // Thresholds Th0 = 0 < Th1 < ... < Th4: the thesis chose them empirically per object; here they
-  // are the 0/25/50/75/90 % quantiles of quality(L) over the sampled locations.
-  std::vector<double> q;
-  for (const Row& r : rows) q.push_back(r.q);
-  std::sort(q.begin(), q.end());
-  o.thresholds = {0.0};
-  for (double p : {0.25, 0.5, 0.75, 0.9}) o.thresholds.push_back(q[static_cast<std::size_t>(p * (q.size() - 1))]);
-
-  std::printf("\n## %s: table 5.4, completeness (mean 4th-finger solutions per 3-finger location, %zu locations, %d candidates each)\n",
-              o.name.c_str(), rows.size(), count - 3);
-  std::printf("| Th | value | nL | classic (qhull) | LP | new normal | new/classic | new all edges | edges/classic | new best basis | best/classic |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
-  for (std::size_t k = 0; k < o.thresholds.size(); ++k) {
-    double c = 0, l = 0, n = 0, e = 0, b = 0;
-    int nl = 0;
-    for (const Row& r : rows) {
-      if (r.q < o.thresholds[k]) continue;
-      ++nl;
-      c += r.classic; l += r.lp; n += r.fresh; e += r.edges; b += r.best;
+  // Thresholds Th0 = 0 < Th1 < ... < Th4: the thesis chose them empirically per object (5.2.1);
+  // here they are the 0/25/50/75/90 % quantiles of quality(L) over the sampled locations. Table
+  // 5.4 is printed for both basis measures (wrench_basis.h): the default (volume of the
+  // unit-normalised wrenches) and eq. 4.29 as printed; the rapidity tables use the default.
+  auto quantile_thresholds = [&](bool simplex) {
+    std::vector<double> q;
+    for (const Row& r : rows) q.push_back(simplex ? r.q_simplex : r.q);
+    std::sort(q.begin(), q.end());
+    std::vector<double> th{0.0};
+    for (double p : {0.25, 0.5, 0.75, 0.9}) th.push_back(q[static_cast<std::size_t>(p * (q.size() - 1))]);
+    return th;
+  };
+  o.thresholds = quantile_thresholds(false);
+  for (const bool simplex : {false, true}) {
+    const std::vector<double> th = quantile_thresholds(simplex);
+    std::printf("\n## %s: table 5.4, completeness, quality(L) = %s (mean 4th-finger solutions per 3-finger location, %zu locations, %d candidates each)\n",
+                o.name.c_str(), simplex ? "eq. 4.29 as printed (simplex volume / h_max^6)" : "normalised volume |det|/prod|b_i| (default)",
+                rows.size(), count - 3);
+    std::printf("| Th | value | nL | classic (qhull) | LP | new normal | new/classic | new all edges | edges/classic | new best basis | best/classic | thesis classic | thesis new | thesis n/c |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    const double thesis[5][2] = {{315, 59}, {349, 82}, {366, 96}, {392, 118}, {419, 149}};
+    for (std::size_t k = 0; k < th.size(); ++k) {
+      double c = 0, l = 0, n = 0, e = 0, b = 0;
+      int nl = 0;
+      for (const Row& r : rows) {
+        if ((simplex ? r.q_simplex : r.q) < th[k]) continue;
+        ++nl;
+        c += r.classic; l += r.lp; n += r.fresh; e += r.edges; b += simplex ? r.best_simplex : r.best;
+      }
+      std::printf("| Th%zu | %.4f | %d | %.1f | %.1f | %.1f | %.1f %% | %.1f | %.1f %% | %.1f | %.1f %% | %.0f | %.0f | %.1f %% |\n", k,
+                  th[k], nl, c / nl, l / nl, n / nl, 100 * n / c, e / nl, 100 * e / c, b / nl,
+                  100 * b / c, thesis[k][0], thesis[k][1], 100 * thesis[k][1] / thesis[k][0]);
     }
-    std::printf("| Th%zu | %.4f | %d | %.1f | %.1f | %.1f | %.1f %% | %.1f | %.1f %% | %.1f | %.1f %% |\n", k,
-                o.thresholds[k], nl, c / nl, l / nl, n / nl, 100 * n / c, e / nl, 100 * e / c, b / nl,
-                100 * b / c);
   }
   const Stats sh = stats(t_hull), sl = stats(t_lp), sn = stats(t_new), se = stats(t_edges),
               sb = stats(t_best), ss = stats(t_setup);
@@ -236,7 +251,7 @@ void completeness(Object& o, int triples, std::uint64_t seed, Totals& totals) {
   std::printf("| exact LP (GLPK) | %.2f | %.2f | %.2f | %.3f |\n", sl.median, sl.p95, sl.mean, sl.median / sh.median);
   std::printf("| new, normal wrench, all bases | %.4f | %.4f | %.4f | %.5f |\n", sn.median, sn.p95, sn.mean, sn.median / sh.median);
   std::printf("| new, normal + edges, all bases | %.4f | %.4f | %.4f | %.5f |\n", se.median, se.p95, se.mean, se.median / sh.median);
-  std::printf("| new, normal wrench, best basis | %.4f | %.4f | %.4f | %.5f |\n", sb.median, sb.p95, sb.mean, sb.median / sh.median);
+  std::printf("| new, normal wrench, best basis (normalised volume) | %.4f | %.4f | %.4f | %.5f |\n", sb.median, sb.p95, sb.mean, sb.median / sh.median);
   std::printf("| new set-up per 3 fingers (all bases enumerated, factorised) | %.2f | %.2f | %.2f | %.4f |\n", ss.median, ss.p95, ss.mean, ss.median / sh.median);
 }
 

@@ -121,9 +121,27 @@ TEST(WrenchBasisTest, AtMostEightyFourBasesForThreeFingersBestFirst) {
     EXPECT_LE(b.quality, 1.0 + 1e-12);
     // The Laplace-expansion determinant and quality match the direct ones.
     EXPECT_NEAR(b.determinant, b.matrix.determinant(), 1e-12 * std::abs(b.matrix.determinant()) + 1e-15);
-    EXPECT_NEAR(b.quality, simplex_quality(b.matrix), 1e-12);
+    EXPECT_NEAR(b.simplex_volume, simplex_quality(b.matrix), 1e-12);
+    EXPECT_LE(b.simplex_volume, 1.0 + 1e-12);
+    // Default measure: the volume of the unit-normalised wrenches, |det| / prod |b_i|.
+    double norms = 1.0;
+    for (int i = 0; i < 6; ++i) norms *= b.matrix.col(i).norm();
+    EXPECT_NEAR(b.quality, std::abs(b.matrix.determinant()) / norms, 1e-12);
+    EXPECT_DOUBLE_EQ(b.quality, b.hadamard_ratio);
   }
   EXPECT_DOUBLE_EQ(basis_set_quality(bases), bases.front().quality);
+  // The eq. 4.29 measure orders by simplex volume instead; same bases.
+  WrenchBasisOptions printed;
+  printed.measure = BasisQuality::kSimplexVolume;
+  const std::vector<WrenchBasis> by_simplex = enumerate_wrench_bases(w, printed);
+  ASSERT_EQ(by_simplex.size(), bases.size());
+  for (std::size_t i = 1; i < by_simplex.size(); ++i) EXPECT_GE(by_simplex[i - 1].quality, by_simplex[i].quality);
+  for (const WrenchBasis& b : by_simplex) EXPECT_DOUBLE_EQ(b.quality, b.simplex_volume);
+  // Best_Basis alone (max_bases = 1) is the front of the full list, for either measure.
+  printed.max_bases = 1;
+  const std::vector<WrenchBasis> best = enumerate_wrench_bases(w, printed);
+  ASSERT_EQ(best.size(), 1u);
+  EXPECT_EQ(best.front().columns, by_simplex.front().columns);
 }
 
 // Prop. 18: wrenches of three aligned contacts are at most of rank 5, whatever the normals.
