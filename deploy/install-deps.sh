@@ -13,6 +13,9 @@ packages=(
   libeigen3-dev libassimp-dev libyaml-cpp-dev nlohmann-json3-dev
   # convex hulls (reentrant libqhull_r): classic force-closure test and Ferrari-Canny quality
   libqhull-dev
+  # learning, images: cv::ml::ANN_MLP for the handle classifier; imgproc/imgcodecs for PNG
+  # renders (not libopencv-dev, which pulls VTK)
+  libopencv-ml-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   # tests and benchmarks; assimp's hostile sample files for the intake tests
   googletest libgtest-dev libgmock-dev libbenchmark-dev assimp-testmodels
   # peers for benchmarks only (never on the product's path): CGAL's SDF segmentation,

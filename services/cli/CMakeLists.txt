@@ -8,7 +8,13 @@ add_executable(gbc
   segment_command.cpp
   eval_seg_command.cpp
   fit_command.cpp
+  train_command.cpp
+  handle_command.cpp
+  eval_handle_command.cpp
 )
 target_include_directories(gbc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(gbc PRIVATE gbc_common gbc_warnings nlohmann_json::nlohmann_json)
+# The handle model `gbc handle` / `gbc eval-handle` load when --model is not given.
+target_compile_definitions(gbc PRIVATE
+  GBC_DEFAULT_HANDLE_MODEL="${PROJECT_SOURCE_DIR}/common/classify/model/handle_model.yml")

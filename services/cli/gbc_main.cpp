@@ -22,6 +22,9 @@ const Subcommand kSubcommands[] = {
     {"segment", "cut a mesh into parts at its concavities (Chen & Georganas, Zhang)", gbc::cli::run_segment},
     {"eval-seg", "score the segmenter against human part labels", gbc::cli::run_eval_seg},
     {"fit", "fit a superquadric (tapering, bending) to every part of a labelled PLY", gbc::cli::run_fit},
+    {"train", "train the handle classifier on synthetic two-part objects (10-fold CV)", gbc::cli::run_train},
+    {"handle", "segment, fit and classify: which part of a mesh a person grasps", gbc::cli::run_handle},
+    {"eval-handle", "score the chosen handle against workshop-tools grasp frames", gbc::cli::run_eval_handle},
 };
 
 void print_overview(std::ostream& out) {

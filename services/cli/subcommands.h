@@ -12,5 +12,8 @@ int run_generate(const std::vector<std::string>& args);
 int run_segment(const std::vector<std::string>& args);
 int run_eval_seg(const std::vector<std::string>& args);
 int run_fit(const std::vector<std::string>& args);
+int run_train(const std::vector<std::string>& args);
+int run_handle(const std::vector<std::string>& args);
+int run_eval_handle(const std::vector<std::string>& args);
 
 }  // namespace gbc::cli

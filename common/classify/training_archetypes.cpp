@@ -1,0 +1,375 @@
+#include "classify/training_archetypes.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <functional>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+namespace gbc {
+
+namespace {
+
+// Deterministic variation of one object: own uniform deviates from std::mt19937_64 (whose
+// sequence the standard fixes), seeded from (seed, category, variant) by splitmix64.
+class Vary {
+ public:
+  Vary(std::uint64_t seed, int category, int variant) : on_(variant > 0) {
+    std::uint64_t z = seed ^ (0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(category + 1)) ^
+                      (0xBF58476D1CE4E5B9ULL * static_cast<std::uint64_t>(variant + 1));
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    rng_.seed(z ^ (z >> 31));
+  }
+  /// nominal for variant 0, else uniform in [lo, hi].
+  double in(double lo, double hi, double nominal) {
+    const double u = static_cast<double>(rng_() >> 11) * 0x1.0p-53;  // drawn always: same stream
+    return on_ ? lo + (hi - lo) * u : nominal;
+  }
+  /// x times a factor in [0.8, 1.25] (1 for variant 0).
+  double size(double x, double lo = 0.8, double hi = 1.25) { return x * in(lo, hi, 1.0); }
+
+ private:
+  std::mt19937_64 rng_;
+  bool on_;
+};
+
+SuperquadricParameters shape(double a1, double a2, double a3, double e1, double e2, double x, double y,
+                             double z) {
+  SuperquadricParameters p;
+  p.size = Eigen::Vector3d(a1, a2, a3);
+  p.e1 = e1;
+  p.e2 = e2;
+  p.translation = Eigen::Vector3d(x, y, z);
+  return p;
+}
+
+// Local z along world +x (local x then points along world -z).
+Eigen::Matrix3d z_along_x() { return Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix(); }
+
+// A bent tube whose axis is an arc of radius `radius` turning by gamma either side of its
+// middle (total 2 gamma), lying in the xz plane, bending towards local x. Placed by the caller.
+SuperquadricParameters arc(double a1, double a2, double radius, double gamma, double e1) {
+  SuperquadricParameters p = shape(a1, a2, gamma * radius, e1, 1.0, 0.0, 0.0, 0.0);
+  p.k = 1.0 / radius;
+  p.alpha = 0.0;
+  return p;
+}
+
+// A vertical C handle on the side (+x) of a body whose wall is at x = wall, centred at height
+// z: the arc's ends sink `sink` into the wall whatever the bending angle (thesis fig. C.2a).
+SuperquadricParameters side_handle(double a1, double a2, double radius, double gamma, double wall,
+                                   double sink, double z) {
+  SuperquadricParameters p = arc(a1, a2, radius, gamma, 0.1);
+  // Local x turned to world -x (bends back towards the body); the ends lie radius (1 - cos g)
+  // back from the apex.
+  p.rotation = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  p.translation = Eigen::Vector3d(wall - sink + radius * (1.0 - std::cos(gamma)), 0.0, z);
+  return p;
+}
+
+// An arc over the top (bail, bag handle, crook): apex above, bending down, ends at height
+// `ends_z`, centred on x = x0.
+SuperquadricParameters top_arc(double a1, double a2, double radius, double gamma, double ends_z, double x0) {
+  SuperquadricParameters p = arc(a1, a2, radius, gamma, 0.1);
+  p.rotation = z_along_x();  // local x -> world -z: bends down
+  p.translation = Eigen::Vector3d(x0, 0.0, ends_z + radius * (1.0 - std::cos(gamma)));
+  return p;
+}
+
+struct Built {
+  std::vector<SuperquadricParameters> parts;
+  std::vector<std::string> names;
+  int grasped;
+  std::string reason;
+};
+
+// ---- training archetypes (two parts each) ---------------------------------------------------
+
+Built mug(Vary& v) {
+  const double r = v.size(0.04), hz = v.size(0.05);
+  SuperquadricParameters body = shape(r, r, hz, v.in(0.1, 0.2, 0.1), 1.0, 0.0, 0.0, hz);
+  const double radius = std::min(v.size(0.032, 0.85, 1.2), 0.75 * hz);
+  const double gamma = v.in(1.35, 1.75, M_PI / 2);
+  SuperquadricParameters handle =
+      side_handle(v.size(0.006), v.size(0.009), radius, gamma, r, 0.006, hz);
+  return {{body, handle}, {"body", "handle"}, 1,
+          "a mug is lifted by its handle: the body may be hot or full and is too wide to pinch"};
+}
+
+Built bucket(Vary& v) {
+  const double r = v.size(0.11), hz = v.size(0.11);
+  SuperquadricParameters body = shape(r, r, hz, v.in(0.1, 0.2, 0.1), 1.0, 0.0, 0.0, hz);
+  body.kx = body.ky = v.in(0.1, 0.25, 0.15);  // widens upwards
+  const double top_radius = r * (1.0 + body.kx);
+  const double t = v.size(0.0065, 0.85, 1.2);
+  SuperquadricParameters bail =
+      top_arc(t, t, 0.95 * top_radius, v.in(1.45, 1.65, 1.55), 2.0 * hz - 0.012, 0.0);
+  return {{body, bail}, {"body", "bail"}, 1,
+          "a bucket is carried by its bail: the body is far too wide for a hand and holds the load"};
+}
+
+Built handbag(Vary& v) {
+  const double ax = v.size(0.15), ay = v.size(0.05), az = v.size(0.11);
+  const double e = v.in(0.1, 0.25, 0.15);
+  SuperquadricParameters body = shape(ax, ay, az, e, e, 0.0, 0.0, az);
+  const double t = v.size(0.007, 0.85, 1.25);
+  SuperquadricParameters handle =
+      top_arc(t, t, std::min(v.size(0.075), 0.8 * ax), v.in(1.4, 1.7, 1.55), 2.0 * az - 0.01, 0.0);
+  return {{body, handle}, {"body", "handle"}, 1,
+          "a handbag is carried by its handle, which is shaped for the fingers; the flat box is the load"};
+}
+
+Built bottle(Vary& v) {
+  const double r = v.size(0.036), hz = v.size(0.10);
+  SuperquadricParameters body = shape(r, r, hz, v.in(0.15, 0.3, 0.2), 1.0, 0.0, 0.0, hz);
+  const double nr = v.size(0.013, 0.85, 1.2), nz = v.size(0.045);
+  SuperquadricParameters neck = shape(nr, nr, nz, 0.1, 1.0, 0.0, 0.0, 2.0 * hz + nz - 0.01);
+  neck.kx = neck.ky = -v.in(0.15, 0.4, 0.3);  // narrows upwards
+  return {{body, neck}, {"body", "neck"}, 0,
+          "a full bottle is held by its body: the neck is small next to it and carries none of the weight "
+          "(thesis fig. B.3b)"};
+}
+
+Built screwdriver(Vary& v) {
+  const double r = v.size(0.016), hz = v.size(0.05);
+  SuperquadricParameters handle = shape(r, r, hz, v.in(0.3, 0.5, 0.4), 1.0, 0.0, 0.0, hz);
+  const double sr = v.size(0.004, 0.8, 1.3), sz = v.size(0.06);
+  SuperquadricParameters shaft = shape(sr, sr, sz, 0.1, 1.0, 0.0, 0.0, 2.0 * hz + sz - 0.01);
+  return {{handle, shaft}, {"handle", "shaft"}, 0,
+          "a screwdriver is turned by its handle, thick enough for a power grasp; the shaft is the working "
+          "end (thesis fig. B.3a)"};
+}
+
+Built hammer(Vary& v) {
+  const double hz = v.size(0.15);
+  SuperquadricParameters handle =
+      shape(v.size(0.015), v.size(0.011), hz, v.in(0.3, 0.5, 0.4), v.in(0.4, 0.6, 0.5), 0.0, 0.0, hz);
+  const double r = v.size(0.016), len = v.size(0.055);
+  SuperquadricParameters head = shape(r, r, len, 0.2, 1.0, 0.0, 0.0, 2.0 * hz - 0.6 * r);
+  head.rotation = z_along_x();
+  return {{handle, head}, {"handle", "head"}, 0,
+          "a hammer is swung by its long handle, gripped away from the heavy head that strikes "
+          "(thesis fig. B.3c)"};
+}
+
+Built frying_pan(Vary& v) {
+  const double r = v.size(0.12), hz = v.size(0.025);
+  SuperquadricParameters pan = shape(r, r, hz, 0.1, 1.0, 0.0, 0.0, hz);
+  const double len = v.size(0.09);
+  SuperquadricParameters handle = shape(v.size(0.010), v.size(0.014), len, v.in(0.2, 0.4, 0.3), v.in(0.4, 0.6, 0.5),
+                                        r + len - 0.015, 0.0, 1.2 * hz);
+  handle.rotation = z_along_x();
+  return {{pan, handle}, {"pan", "handle"}, 1,
+          "a frying pan is held by its long handle, away from the hot, wide pan"};
+}
+
+Built spoon(Vary& v) {
+  const double bx = v.size(0.035);
+  SuperquadricParameters bowl = shape(bx, v.size(0.022), v.size(0.008), v.in(0.8, 1.0, 1.0), 1.0, 0.0, 0.0, 0.0);
+  const double len = v.size(0.075);
+  SuperquadricParameters handle = shape(v.size(0.004, 0.9, 1.2), v.size(0.009), len, v.in(0.2, 0.4, 0.3),
+                                        v.in(0.2, 0.4, 0.3), bx + len - 0.012, 0.0, 0.002);
+  handle.rotation = z_along_x();
+  return {{bowl, handle}, {"bowl", "handle"}, 1,
+          "a spoon is held by its handle; the bowl goes into the food"};
+}
+
+Built knife(Vary& v) {
+  const double len = v.size(0.09);
+  SuperquadricParameters blade =
+      shape(v.size(0.014), v.size(0.003, 0.9, 1.2), len, 0.1, 0.1, len - 0.008, 0.0, 0.0);
+  blade.rotation = z_along_x();  // local x (blade height) vertical, y the thickness
+  blade.kx = -v.in(0.2, 0.5, 0.3);  // the blade narrows towards its tip (+x)
+  const double hl = v.size(0.055);
+  SuperquadricParameters handle =
+      shape(v.size(0.012), v.size(0.009), hl, v.in(0.2, 0.4, 0.3), v.in(0.4, 0.6, 0.5), -hl + 0.008, 0.0, 0.0);
+  handle.rotation = z_along_x();
+  return {{blade, handle}, {"blade", "handle"}, 1,
+          "a knife is held by its thicker handle; the flat blade cuts"};
+}
+
+Built brandy_glass(Vary& v) {
+  const double fz = v.size(0.005), fr = v.size(0.03);
+  SuperquadricParameters foot = shape(fr, fr, fz, 0.2, 1.0, 0.0, 0.0, fz);
+  const double br = v.size(0.045), bz = v.size(0.05);
+  SuperquadricParameters bowl = shape(br, br, bz, v.in(0.8, 1.0, 1.0), 1.0, 0.0, 0.0, 2.0 * fz + bz - 0.008);
+  bowl.kx = bowl.ky = v.in(-0.15, 0.05, 0.0);
+  return {{bowl, foot}, {"bowl", "foot"}, 0,
+          "a brandy glass is cupped by its bowl, which the hand warms; the foot is a small flat disc "
+          "(thesis 3.3, fig. 3.6c)"};
+}
+
+Built cane(Vary& v) {
+  const double r = v.size(0.012, 0.85, 1.2), hz = v.size(0.40, 0.85, 1.15);
+  SuperquadricParameters shaft = shape(r, r, hz, 0.3, 1.0, 0.0, 0.0, hz);
+  const double radius = v.size(0.05), gamma = v.in(1.4, 1.7, 1.55);
+  // The crook starts at the shaft's top and hooks over to the +x side.
+  SuperquadricParameters crook = top_arc(r, r, radius, gamma, 2.0 * hz - r, radius * std::sin(gamma));
+  return {{shaft, crook}, {"shaft", "crook"}, 1,
+          "a cane is held by its crook, where the palm rests on top of the long shaft"};
+}
+
+Built funnel(Vary& v) {
+  const double r = v.size(0.06), hz = v.size(0.05);
+  SuperquadricParameters body = shape(r, r, hz, 0.1, 1.0, 0.0, 0.0, hz);
+  body.kx = body.ky = v.in(0.5, 0.75, 0.65);  // a cone widening upwards
+  const double sr = std::min(v.size(0.008), 0.8 * r * (1.0 - body.kx)), sz = v.size(0.04);
+  SuperquadricParameters spout = shape(sr, sr, sz, 0.1, 1.0, 0.0, 0.0, -sz + 0.01);
+  return {{body, spout}, {"body", "spout"}, 0,
+          "a funnel is held by its tapered body; the thin spout goes into the neck being filled"};
+}
+
+// ---- held-out multi-part objects (thesis 5.1.2) ---------------------------------------------
+
+Built glass(Vary& v, double bowl_r, double bowl_z, double taper, double stem_r, double stem_z, double foot_r,
+            int grasped, const std::string& reason) {
+  const double fz = v.size(0.005), fr = v.size(foot_r);
+  SuperquadricParameters foot = shape(fr, fr, fz, 0.2, 1.0, 0.0, 0.0, fz);
+  const double sr = v.size(stem_r, 0.85, 1.2), sz = v.size(stem_z, 0.85, 1.2);
+  SuperquadricParameters stem = shape(sr, sr, sz, 0.1, 1.0, 0.0, 0.0, 2.0 * fz + sz - 0.003);
+  const double br = v.size(bowl_r, 0.85, 1.15), bz = v.size(bowl_z, 0.85, 1.15);
+  SuperquadricParameters bowl =
+      shape(br, br, bz, v.in(0.7, 0.9, 0.8), 1.0, 0.0, 0.0, 2.0 * fz + 2.0 * sz + bz - 0.009);
+  bowl.kx = bowl.ky = taper + v.in(-0.05, 0.05, 0.0);
+  return {{bowl, stem, foot}, {"bowl", "stem", "foot"}, grasped, reason};
+}
+
+Built wine_glass(Vary& v) {
+  return glass(v, 0.04, 0.055, -0.2, 0.005, 0.04, 0.035, 1,
+               "a wine glass is held by its long stem so as not to warm or smear the bowl (thesis 3.3)");
+}
+
+Built champagne_flute(Vary& v) {
+  return glass(v, 0.026, 0.075, -0.1, 0.0045, 0.045, 0.032, 1,
+               "a champagne flute is held by its stem, which keeps the hand off the narrow bowl (thesis 3.3)");
+}
+
+Built brandy_glass_with_stem(Vary& v) {
+  return glass(v, 0.05, 0.055, 0.0, 0.006, 0.012, 0.035, 0,
+               "a brandy glass has a short stem: the hand cups the wide bowl to warm it (thesis 3.3)");
+}
+
+Built tapered_mug(Vary& v) {
+  const double r = v.size(0.04), hz = v.size(0.05);
+  SuperquadricParameters body = shape(r, r, hz, 0.1, 1.0, 0.0, 0.0, hz);
+  body.kx = body.ky = v.in(0.15, 0.3, 0.2) * (v.in(0.0, 1.0, 1.0) < 0.5 ? -1.0 : 1.0);
+  const double radius = std::min(v.size(0.03, 0.85, 1.15), 0.7 * hz);
+  SuperquadricParameters handle =
+      side_handle(v.size(0.006), v.size(0.009), radius, v.in(1.4, 1.7, M_PI / 2), r, 0.008, hz);
+  return {{body, handle}, {"body", "handle"}, 1, "a mug, tapered or not, is lifted by its handle"};
+}
+
+Built knife_with_bolster(Vary& v) {
+  Built k = knife(v);
+  // A short, slightly thicker block between blade and handle.
+  const double bl = v.size(0.008);
+  SuperquadricParameters bolster = shape(v.size(0.013), v.size(0.0065), bl, 0.2, 0.3, 0.0, 0.0, 0.0);
+  bolster.rotation = z_along_x();
+  k.parts.push_back(bolster);
+  k.names.push_back("bolster");
+  k.reason = "a knife with a bolster is still held by its handle";
+  return k;
+}
+
+Built claw_hammer(Vary& v) {
+  Built h = hammer(v);
+  const SuperquadricParameters& head = h.parts[1];
+  // The claw: a bent, tapering box continuing the head on the -x side and curling down.
+  const double radius = v.size(0.05), gamma = v.in(0.4, 0.6, 0.5);
+  SuperquadricParameters claw = arc(v.size(0.006), v.size(0.012), radius, gamma, 0.2);
+  claw.e2 = 0.2;
+  claw.kx = -0.3;
+  // Local z along world -x, local x pointing down (-z): bends down as it goes out.
+  claw.rotation = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix() *
+                  Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const double x0 = -head.size.z() - claw.size.z() + 0.012;
+  claw.translation = Eigen::Vector3d(x0, 0.0, head.translation.z());
+  h.parts.push_back(claw);
+  h.names.push_back("claw");
+  h.reason = "a claw hammer is still swung by its handle";
+  return h;
+}
+
+struct Entry {
+  const char* name;
+  std::function<Built(Vary&)> build;
+};
+
+const std::vector<Entry>& training_entries() {
+  static const std::vector<Entry> entries = {
+      {"mug", mug},         {"bucket", bucket},         {"handbag", handbag},
+      {"bottle", bottle},   {"screwdriver", screwdriver}, {"hammer", hammer},
+      {"frying_pan", frying_pan}, {"spoon", spoon},     {"knife", knife},
+      {"brandy_glass", brandy_glass}, {"cane", cane},   {"funnel", funnel},
+  };
+  return entries;
+}
+
+const std::vector<Entry>& held_out_entries() {
+  static const std::vector<Entry> entries = {
+      {"wine_glass", wine_glass},
+      {"champagne_flute", champagne_flute},
+      {"brandy_glass_with_stem", brandy_glass_with_stem},
+      {"tapered_mug", tapered_mug},
+      {"knife_with_bolster", knife_with_bolster},
+      {"claw_hammer", claw_hammer},
+  };
+  return entries;
+}
+
+LabelledObjectSpec make(const std::vector<Entry>& entries, int offset, const std::string& name, int variant,
+                        std::uint64_t seed, const char* what) {
+  if (variant < 0) {
+    throw std::invalid_argument(std::string(what) + ": variant must be >= 0, got " + std::to_string(variant));
+  }
+  for (size_t i = 0; i < entries.size(); ++i) {
+    if (name != entries[i].name) continue;
+    Vary vary(seed, offset + static_cast<int>(i), variant);
+    Built b = entries[i].build(vary);
+    LabelledObjectSpec spec;
+    spec.category = name;
+    spec.variant = variant;
+    for (const SuperquadricParameters& p : b.parts) spec.parts.emplace_back(p);
+    spec.part_names = std::move(b.names);
+    spec.grasped = b.grasped;
+    spec.reason = std::move(b.reason);
+    return spec;
+  }
+  std::ostringstream msg;
+  msg << what << ": unknown object '" << name << "'; known:";
+  for (const Entry& e : entries) msg << " " << e.name;
+  throw std::invalid_argument(msg.str());
+}
+
+std::vector<std::string> names_of(const std::vector<Entry>& entries) {
+  std::vector<std::string> names;
+  for (const Entry& e : entries) names.emplace_back(e.name);
+  return names;
+}
+
+}  // namespace
+
+std::vector<std::string> list_training_archetypes() { return names_of(training_entries()); }
+
+std::vector<std::string> list_held_out_objects() { return names_of(held_out_entries()); }
+
+LabelledObjectSpec make_training_object(const std::string& name, int variant, std::uint64_t seed) {
+  return make(training_entries(), 0, name, variant, seed, "make_training_object");
+}
+
+LabelledObjectSpec make_held_out_object(const std::string& name, int variant, std::uint64_t seed) {
+  return make(held_out_entries(), 100, name, variant, seed, "make_held_out_object");
+}
+
+std::vector<LabelledObjectSpec> make_training_set(int variants, std::uint64_t seed) {
+  if (variants < 1) throw std::invalid_argument("make_training_set: variants must be >= 1, got " + std::to_string(variants));
+  std::vector<LabelledObjectSpec> set;
+  for (const std::string& name : list_training_archetypes()) {
+    for (int v = 0; v < variants; ++v) set.push_back(make_training_object(name, v, seed));
+  }
+  return set;
+}
+
+}  // namespace gbc

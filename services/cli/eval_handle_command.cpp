@@ -1,0 +1,124 @@
+// gbc eval-handle: does the chosen handle contain the point where a person grasps the tool?
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <regex>
+#include <sstream>
+
+#include "classify/handle_classifier.h"
+#include "classify/mesh_handle.h"
+#include "command_line.h"
+#include "exit_status.h"
+#include "mesh/load_mesh.h"
+#include "segment_options.h"
+#include "segmentation/surface_closest_point.h"
+#include "subcommands.h"
+
+namespace gbc::cli {
+
+/// The model named by --model (handle_command.cpp).
+HandleClassifier load_handle_model(const CommandLine& cmd);
+
+namespace {
+
+// The translation of GRASP_WRT_MESH (a row-major 4 x 4 list of lists, metres, mesh frame) in
+// a workshop-tools Inertia.yaml. Throws std::runtime_error naming the file when absent.
+Eigen::Vector3d read_grasp_origin(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read '" + path + "'");
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto key = line.find("GRASP_WRT_MESH:");
+    if (key == std::string::npos) continue;
+    const std::string rest = line.substr(key + 15);
+    static const std::regex number(R"([-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?)");
+    std::vector<double> values;
+    for (auto it = std::sregex_iterator(rest.begin(), rest.end(), number); it != std::sregex_iterator(); ++it) {
+      values.push_back(std::stod(it->str()));
+    }
+    if (values.size() != 16) {
+      throw std::runtime_error("'" + path + "': GRASP_WRT_MESH has " + std::to_string(values.size()) +
+                               " numbers, expected 16");
+    }
+    return Eigen::Vector3d(values[3], values[7], values[11]);
+  }
+  throw std::runtime_error("'" + path + "' has no GRASP_WRT_MESH");
+}
+
+}  // namespace
+
+int run_eval_handle(const std::vector<std::string>& args) {
+  CommandLine cmd("gbc eval-handle DIR... [--model MODEL.yml] [--json]",
+                  "Scores the handle classifier on tools in the Workshop Tools Dataset format (DIR/mesh.ply "
+                  "in millimetres, DIR/Inertia.yaml with GRASP_WRT_MESH in metres, mesh frame): a tool is a "
+                  "hit when the point of the mesh surface nearest to the origin of the person's grasp frame "
+                  "(closest point on the triangles, not the nearest vertex) lies on the part `gbc handle` "
+                  "chooses. Prints one row per tool and the hit count.\n\n"
+                  "exit status: 0 done (whatever the hits); 1 model or a tool unreadable; 2 usage error");
+  cmd.add_positional("DIR...", "tool folders");
+  cmd.set_positional_count(1, 1000);
+  cmd.add_option("--model", "MODEL.yml", "handle model (gbc train)", GBC_DEFAULT_HANDLE_MODEL);
+  add_segment_options(cmd);
+  cmd.add_flag("--json", "print the table as JSON lines");
+  cmd.parse(args);
+  if (cmd.help_requested()) {
+    std::cout << cmd.help();
+    return kExitOk;
+  }
+  std::optional<HandleClassifier> model;
+  try {
+    model = load_handle_model(cmd);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "gbc eval-handle: " << e.what() << "\n";
+    return kExitInternalError;
+  }
+  int hits = 0, tools = 0, status = kExitOk;
+  if (!cmd.flag("--json")) {
+    std::printf("%-20s %7s %6s %7s %6s %10s %6s %7s %s\n", "tool", "faces", "parts", "handle", "score", "grasp_part",
+                "dist", "seconds", "result");
+  }
+  for (const std::string& dir : cmd.positional()) {
+    std::string name = dir;
+    while (!name.empty() && name.back() == '/') name.pop_back();
+    name = name.substr(name.find_last_of('/') + 1);
+    try {
+      const Eigen::Vector3d grasp = read_grasp_origin(dir + "/Inertia.yaml");  // metres
+      MeshLoadOptions load_options;
+      load_options.unit = LengthUnit::kMillimetre;
+      const LoadedMesh loaded = load_mesh(dir + "/mesh.ply", load_options);  // -> metres
+      const Eigen::MatrixXd& v = loaded.mesh.vertices();
+      MeshSegmentation s = run_segmentation(cmd, v, loaded.mesh.faces());
+      const double seg_seconds = s.diagnostics.seconds_total;
+      const MeshHandle h = find_mesh_handle(v, std::move(s), *model);
+      const SurfaceClosestPoint surface(v, loaded.mesh.faces());
+      const SurfaceClosestPoint::Hit near = surface.closest(grasp);
+      const int grasp_part = h.segmentation.face_labels(near.face);
+      const bool hit = grasp_part == h.choice.handle;
+      hits += hit ? 1 : 0;
+      ++tools;
+      const double seconds = seg_seconds + h.seconds_fitting + h.seconds_classification;
+      const double dist_mm = 1000.0 * std::sqrt(near.squared_distance);
+      if (cmd.flag("--json")) {
+        std::printf("{\"tool\": \"%s\", \"faces\": %ld, \"parts\": %d, \"handle\": %d, \"score\": %.4f, "
+                    "\"grasp_part\": %d, \"grasp_distance_mm\": %.2f, \"seconds\": %.2f, \"hit\": %s}\n",
+                    name.c_str(), static_cast<long>(loaded.mesh.num_faces()), h.segmentation.num_parts(),
+                    h.choice.handle, h.choice.scores[static_cast<size_t>(h.choice.handle)], grasp_part, dist_mm,
+                    seconds, hit ? "true" : "false");
+      } else {
+        std::printf("%-20s %7ld %6d %7d %6.3f %10d %6.1f %7.1f %s\n", name.c_str(),
+                    static_cast<long>(loaded.mesh.num_faces()), h.segmentation.num_parts(), h.choice.handle,
+                    h.choice.scores[static_cast<size_t>(h.choice.handle)], grasp_part, dist_mm, seconds,
+                    hit ? "hit" : "miss");
+      }
+      std::fflush(stdout);
+    } catch (const std::exception& e) {
+      std::cerr << "gbc eval-handle: " << name << ": " << e.what() << "\n";
+      status = kExitInternalError;
+    }
+  }
+  if (!cmd.flag("--json")) std::printf("hits: %d / %d\n", hits, tools);
+  return status;
+}
+
+}  // namespace gbc::cli
