@@ -11,6 +11,7 @@ add_executable(gbc
   train_command.cpp
   handle_command.cpp
   eval_handle_command.cpp
+  plan_command.cpp
 )
 target_include_directories(gbc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json 3 REQUIRED)

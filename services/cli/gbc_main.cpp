@@ -25,6 +25,7 @@ const Subcommand kSubcommands[] = {
     {"train", "train the handle classifier on synthetic two-part objects (10-fold CV)", gbc::cli::run_train},
     {"handle", "segment, fit and classify: which part of a mesh a person grasps", gbc::cli::run_handle},
     {"eval-handle", "score the chosen handle against workshop-tools grasp frames", gbc::cli::run_eval_handle},
+    {"plan", "segment, fit, classify and plan: a certified force-closure grasp on the handle", gbc::cli::run_plan},
 };
 
 void print_overview(std::ostream& out) {

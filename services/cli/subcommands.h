@@ -15,5 +15,6 @@ int run_fit(const std::vector<std::string>& args);
 int run_train(const std::vector<std::string>& args);
 int run_handle(const std::vector<std::string>& args);
 int run_eval_handle(const std::vector<std::string>& args);
+int run_plan(const std::vector<std::string>& args);
 
 }  // namespace gbc::cli

@@ -1,0 +1,172 @@
+// Runs `gbc plan` as a user would: the whole pipeline on the generated mug, its JSON, and the
+// statuses of refused input and of no grasp.
+//
+// The handle model is the committed one (GBC_DEFAULT_HANDLE_MODEL) when it exists; otherwise one
+// is trained on the generator's ground truth into the suite's temp dir (`gbc train --ground-truth`,
+// a few seconds).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "grasp/contact.h"
+#include "grasp/force_closure_certificate.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandOutput {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+const fs::path& suite_dir() {
+  // One directory per process: ctest runs each test case as its own process, maybe in parallel.
+  static const fs::path dir = fs::path(GBC_TEST_BINARY_DIR) / ("gbc_plan_test_tmp_" + std::to_string(::getpid()));
+  return dir;
+}
+
+CommandOutput run_gbc(const std::string& args) {
+  const fs::path out = suite_dir() / "stdout.txt", err = suite_dir() / "stderr.txt";
+  const std::string command = std::string("'") + GBC_CLI_PATH + "' " + args + " >'" + out.string() + "' 2>'" +
+                              err.string() + "'";
+  const int raw = std::system(command.c_str());
+  CommandOutput result;
+  result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  result.out = read_text(out);
+  result.err = read_text(err);
+  return result;
+}
+
+class GbcPlan : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    fs::remove_all(suite_dir());
+    fs::create_directories(suite_dir());
+    if (fs::exists(GBC_DEFAULT_HANDLE_MODEL)) {
+      model_ = GBC_DEFAULT_HANDLE_MODEL;
+    } else {
+      model_ = (suite_dir() / "gt_model.yml").string();
+      const CommandOutput trained =
+          run_gbc("train --ground-truth --folds 2 --out '" + model_ + "'");
+      if (trained.status != 0) model_error_ = "gbc train --ground-truth failed: " + trained.err;
+    }
+    mug_ = (suite_dir() / "mug.ply").string();
+    const CommandOutput generated = run_gbc("generate mug --out '" + mug_ + "'");
+    if (generated.status != 0) model_error_ += "gbc generate mug failed: " + generated.err;
+  }
+  static void TearDownTestSuite() { fs::remove_all(suite_dir()); }
+
+  void SetUp() override {
+    if (!model_error_.empty()) GTEST_SKIP() << model_error_;
+  }
+
+  static std::string model_, mug_, model_error_;
+};
+
+std::string GbcPlan::model_, GbcPlan::mug_, GbcPlan::model_error_;
+
+Eigen::Vector3d vec(const nlohmann::json& a) { return {a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()}; }
+
+TEST_F(GbcPlan, MugGivesACertifiedGraspOnTheHandle) {
+  const std::string json_path = (suite_dir() / "mug_plan.json").string();
+  const CommandOutput plan = run_gbc("plan '" + mug_ + "' --model '" + model_ + "' --json '" + json_path + "'");
+  ASSERT_EQ(plan.status, 0) << plan.out << plan.err;
+  EXPECT_NE(plan.out.find("status: OK"), std::string::npos) << plan.out;
+  EXPECT_NE(plan.out.find("<- handle"), std::string::npos) << plan.out;
+  EXPECT_NE(plan.out.find("verified"), std::string::npos) << plan.out;
+  EXPECT_NE(plan.err.find("segmentation"), std::string::npos) << "progress on stderr: " << plan.err;
+
+  const nlohmann::json j = nlohmann::json::parse(read_text(json_path));
+  for (const char* key : {"status", "units", "mu", "edges", "center_of_mass", "handle", "contacts", "quality",
+                          "certificate", "timings_ms"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["status"], "OK");
+  EXPECT_EQ(j["units"], "m");
+  EXPECT_EQ(j["mu"].get<double>(), 0.5);
+  EXPECT_EQ(j["edges"].get<int>(), 3);
+  EXPECT_GT(j["quality"].get<double>(), 0.0);
+  EXPECT_TRUE(j["certificate"]["verified"].get<bool>());
+  const int handle = j["handle"]["part"].get<int>();
+  // The generator writes the handle last (body first, by area); the segmenter orders parts by
+  // decreasing area, so the mug's handle is the smaller part.
+  EXPECT_GE(handle, 1);
+  ASSERT_EQ(j["contacts"].size(), 4u);
+  std::vector<gbc::Contact> contacts;
+  for (const nlohmann::json& c : j["contacts"]) {
+    EXPECT_EQ(c["part"].get<int>(), handle);
+    const Eigen::Vector3d n = vec(c["normal"]);
+    EXPECT_NEAR(n.norm(), 1.0, 1e-9);
+    ASSERT_EQ(c["cone_edges"].size(), 3u);
+    for (const nlohmann::json& e : c["cone_edges"]) EXPECT_LT(vec(e).dot(n), 0.0) << "cone edges push into the object";
+    contacts.emplace_back(vec(c["position"]), n, c["part"].get<int>());
+  }
+  // A receiver re-checks the certificate from the JSON alone.
+  gbc::ForceClosureCertificate cert;
+  for (int k = 0; k < 6; ++k) {
+    const nlohmann::json& b = j["certificate"]["basis"][k];
+    cert.basis[static_cast<size_t>(k)].finger = b["finger"].get<int>();
+    cert.basis[static_cast<size_t>(k)].edge = b["edge"].is_string() ? gbc::WrenchId::kNormalWrench : b["edge"].get<int>();
+    cert.coefficients(k) = j["certificate"]["coefficients"][k].get<double>();
+  }
+  const nlohmann::json& g = j["certificate"]["gamma"];
+  cert.gamma.finger = g["finger"].get<int>();
+  cert.gamma.edge = g["edge"].is_string() ? gbc::WrenchId::kNormalWrench : g["edge"].get<int>();
+  gbc::WrenchOptions w;
+  w.mu = j["mu"].get<double>();
+  w.edges = j["edges"].get<int>();
+  w.torque_length = j["torque_length"].get<double>();  // the mug is in metres
+  const gbc::CertificateCheck check = gbc::verify_certificate(contacts, vec(j["center_of_mass"]), w, cert);
+  EXPECT_TRUE(check.valid) << check.reason;
+  // Tampering with the claim breaks it.
+  cert.coefficients(0) = -cert.coefficients(0);
+  EXPECT_FALSE(gbc::verify_certificate(contacts, vec(j["center_of_mass"]), w, cert).valid);
+  for (const char* stage : {"load", "segmentation", "fitting", "classification", "planning", "verification", "total"}) {
+    EXPECT_TRUE(j["timings_ms"].contains(stage)) << stage;
+  }
+}
+
+TEST_F(GbcPlan, NoGraspHasItsOwnStatus) {
+  const std::string json_path = (suite_dir() / "nograsp.json").string();
+  const CommandOutput plan =
+      run_gbc("plan '" + mug_ + "' --model '" + model_ + "' --fingers 64 --spacing 1 --budget-ms 300 --json '" + json_path + "'");
+  EXPECT_EQ(plan.status, 4) << plan.out << plan.err;
+  EXPECT_NE(plan.out.find("NO_GRASP"), std::string::npos) << plan.out;
+  const nlohmann::json j = nlohmann::json::parse(read_text(json_path));
+  EXPECT_EQ(j["status"], "NO_GRASP");
+  EXPECT_TRUE(j["contacts"].empty());
+  EXPECT_TRUE(j["certificate"].is_null());
+  const CommandOutput help = run_gbc("plan -h");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("4 NO_GRASP"), std::string::npos) << help.out;
+}
+
+TEST_F(GbcPlan, RefusedInputExitsWithTheIntakeStatus) {
+  const fs::path bad = suite_dir() / "bad.ply";
+  std::ofstream(bad) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\n1\n";
+  const CommandOutput plan = run_gbc("plan '" + bad.string() + "' --model '" + model_ + "'");
+  EXPECT_GE(plan.status, 10) << plan.err;
+  EXPECT_LE(plan.status, 19) << plan.err;
+  const CommandOutput inspect = run_gbc("inspect '" + bad.string() + "'");
+  EXPECT_EQ(plan.status, inspect.status) << "the same refusal as gbc inspect";
+  EXPECT_EQ(run_gbc("plan '" + (suite_dir() / "missing.ply").string() + "' --model '" + model_ + "'").status,
+            run_gbc("inspect '" + (suite_dir() / "missing.ply").string() + "'").status);
+  EXPECT_EQ(run_gbc("plan '" + mug_ + "' --model '" + model_ + "' --edges 2").status, 2);
+}
+
+}  // namespace
