@@ -9,6 +9,8 @@ enum ExitStatus : int {
   kExitInternalError = 1,  ///< a bug or an unexpected failure; the message says what
   kExitUsage = 2,          ///< a command-line mistake
   kExitOutputError = 3,    ///< an output file could not be written
+  kExitNoGrasp = 4,        ///< `gbc plan`: no force-closure grasp on the handle (NO_GRASP, any reason)
+  kExitUnverified = 5,     ///< `gbc plan`: a grasp was found but its certificate did not verify (a bug)
 };
 
 }  // namespace gbc::cli

@@ -24,11 +24,6 @@ HandleClassifier load_handle_model(const CommandLine& cmd);  // handle_command.c
 
 namespace {
 
-/// `gbc plan` found no force-closure grasp on the handle (status NO_GRASP, any reason).
-constexpr int kExitNoGrasp = 4;
-/// A grasp was found but its certificate did not verify (a bug: never expected).
-constexpr int kExitUnverified = 5;
-
 using Clock = std::chrono::steady_clock;
 
 std::string exit_status_help() {
