@@ -13,6 +13,8 @@ packages=(
   libeigen3-dev libassimp-dev libyaml-cpp-dev nlohmann-json3-dev
   # convex hulls (reentrant libqhull_r): classic force-closure test and Ferrari-Canny quality
   libqhull-dev
+  # gbc record / replay: SQLite recordings (the sqlite3 shell reads them)
+  libsqlite3-dev sqlite3
   # learning, images: cv::ml::ANN_MLP for the handle classifier; imgproc/imgcodecs for PNG
   # renders (not libopencv-dev, which pulls VTK)
   libopencv-ml-dev libopencv-imgproc-dev libopencv-imgcodecs-dev

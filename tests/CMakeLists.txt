@@ -3,6 +3,13 @@ include(GoogleTest)
 # DDS domain ids of tests that start participants: one per test executable, all <= 100, so
 # tests running in parallel (ctest -j) never see each other. Taken so far:
 #   10  tests/idl/mesh_request_dds_test
+#   40  tests/services/dds/endpoint_qos_test
+#   41  tests/services/dds/recording_test
+#   60  tests/services/pipeline/pipeline_equivalence_test
+#   61  tests/services/pipeline/pipeline_bad_input_test
+#   62  tests/services/pipeline/pipeline_scale_out_test
+#   63  tests/services/pipeline/pipeline_late_start_test
+#   64  tests/services/pipeline/pipeline_replay_test
 set(GBC_TEST_DDS_PROFILES "${CMAKE_CURRENT_SOURCE_DIR}/dds/loopback_profiles.xml")
 
 # gbc_add_test(NAME SOURCES... [LIBS ...] [DDS_DOMAIN N]): one GoogleTest executable registered

@@ -4,6 +4,7 @@ target_sources(gbc_common PRIVATE
   training_archetypes.cpp
   training_features.cpp
   handle_classifier.cpp
+  part_model.cpp
   mesh_handle.cpp
 )
 # OpenCV's ml module (cv::ml::ANN_MLP). Debian's libopencv-ml-dev ships no OpenCVConfig.cmake

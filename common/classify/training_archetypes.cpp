@@ -29,6 +29,13 @@ class Vary {
   }
   /// x times a factor in [0.8, 1.25] (1 for variant 0).
   double size(double x, double lo = 0.8, double hi = 1.25) { return x * in(lo, hi, 1.0); }
+  /// A round cross-section's e2: [0.7, 1] (1 for variant 0). Thesis 3.5.2: the grasped part
+  /// is the same whether a part is rounded or squared, so no label may hang on an exact 1.
+  double round() { return in(0.7, 1.0, 1.0); }
+  /// A flat-ended profile's e1: [0.1, 0.3] (0.1 for variant 0).
+  double flat() { return in(0.1, 0.3, 0.1); }
+  /// The tapering of a tool's handle, which often swells or narrows along its length: +-0.2.
+  double handle_taper() { return in(-0.2, 0.2, 0.0); }
 
  private:
   std::mt19937_64 rng_;
@@ -89,43 +96,49 @@ struct Built {
 
 Built mug(Vary& v) {
   const double r = v.size(0.04), hz = v.size(0.05);
-  SuperquadricParameters body = shape(r, r, hz, v.in(0.1, 0.2, 0.1), 1.0, 0.0, 0.0, hz);
+  SuperquadricParameters body = shape(r, r, hz, v.in(0.1, 0.2, 0.1), v.round(), 0.0, 0.0, hz);
   const double radius = std::min(v.size(0.032, 0.85, 1.2), 0.75 * hz);
   const double gamma = v.in(1.35, 1.75, M_PI / 2);
   SuperquadricParameters handle =
       side_handle(v.size(0.006), v.size(0.009), radius, gamma, r, 0.006, hz);
+  handle.e2 = v.in(0.4, 1.0, 1.0);
   return {{body, handle}, {"body", "handle"}, 1,
           "a mug is lifted by its handle: the body may be hot or full and is too wide to pinch"};
 }
 
 Built bucket(Vary& v) {
   const double r = v.size(0.11), hz = v.size(0.11);
-  SuperquadricParameters body = shape(r, r, hz, v.in(0.1, 0.2, 0.1), 1.0, 0.0, 0.0, hz);
+  SuperquadricParameters body = shape(r, r, hz, v.in(0.1, 0.2, 0.1), v.round(), 0.0, 0.0, hz);
   body.kx = body.ky = v.in(0.1, 0.25, 0.15);  // widens upwards
   const double top_radius = r * (1.0 + body.kx);
   const double t = v.size(0.0065, 0.85, 1.2);
   SuperquadricParameters bail =
       top_arc(t, t, 0.95 * top_radius, v.in(1.45, 1.65, 1.55), 2.0 * hz - 0.012, 0.0);
+  bail.e2 = v.round();
   return {{body, bail}, {"body", "bail"}, 1,
           "a bucket is carried by its bail: the body is far too wide for a hand and holds the load"};
 }
 
-Built handbag(Vary& v) {
-  const double ax = v.size(0.15), ay = v.size(0.05), az = v.size(0.11);
-  const double e = v.in(0.1, 0.25, 0.15);
-  SuperquadricParameters body = shape(ax, ay, az, e, e, 0.0, 0.0, az);
-  const double t = v.size(0.007, 0.85, 1.25);
-  SuperquadricParameters handle =
-      top_arc(t, t, std::min(v.size(0.075), 0.8 * ax), v.in(1.4, 1.7, 1.55), 2.0 * az - 0.01, 0.0);
-  return {{body, handle}, {"body", "handle"}, 1,
-          "a handbag is carried by its handle, which is shaped for the fingers; the flat box is the load"};
+Built maraca(Vary& v) {
+  // A round head on a thin straight handle about as long as the head (a maraca, a rattle, a
+  // hand-held microphone): the head is the larger part, the handle the grasped one.
+  const double hr = v.size(0.035), hz = v.size(0.045);
+  const double len = hz * v.in(0.6, 1.3, 1.0);
+  SuperquadricParameters handle = shape(v.size(0.009), v.size(0.009) , len, v.in(0.1, 0.5, 0.3), v.round(), 0.0,
+                                        0.0, len);
+  handle.kx = handle.ky = v.handle_taper();
+  SuperquadricParameters head = shape(hr, hr, hz, v.in(0.7, 1.0, 0.9), v.round(), 0.0, 0.0, 2.0 * len + hz - 0.008);
+  head.kx = head.ky = v.in(-0.2, 0.1, 0.0);
+  return {{head, handle}, {"head", "handle"}, 1,
+          "a maraca is shaken by its thin handle: the round head holds the beads, and a hand closed around "
+          "it would muffle them; a microphone or a rattle is held the same way"};
 }
 
 Built bottle(Vary& v) {
   const double r = v.size(0.036), hz = v.size(0.10);
-  SuperquadricParameters body = shape(r, r, hz, v.in(0.15, 0.3, 0.2), 1.0, 0.0, 0.0, hz);
+  SuperquadricParameters body = shape(r, r, hz, v.in(0.15, 0.3, 0.2), v.round(), 0.0, 0.0, hz);
   const double nr = v.size(0.013, 0.85, 1.2), nz = v.size(0.045);
-  SuperquadricParameters neck = shape(nr, nr, nz, 0.1, 1.0, 0.0, 0.0, 2.0 * hz + nz - 0.01);
+  SuperquadricParameters neck = shape(nr, nr, nz, v.flat(), v.round(), 0.0, 0.0, 2.0 * hz + nz - 0.01);
   neck.kx = neck.ky = -v.in(0.15, 0.4, 0.3);  // narrows upwards
   return {{body, neck}, {"body", "neck"}, 0,
           "a full bottle is held by its body: the neck is small next to it and carries none of the weight "
@@ -133,41 +146,50 @@ Built bottle(Vary& v) {
 }
 
 Built screwdriver(Vary& v) {
-  const double r = v.size(0.016), hz = v.size(0.05);
-  SuperquadricParameters handle = shape(r, r, hz, v.in(0.3, 0.5, 0.4), 1.0, 0.0, 0.0, hz);
-  const double sr = v.size(0.004, 0.8, 1.3), sz = v.size(0.06);
-  SuperquadricParameters shaft = shape(sr, sr, sz, 0.1, 1.0, 0.0, 0.0, 2.0 * hz + sz - 0.01);
+  // From stubby to precision screwdrivers: the handle's radius is 0.15-0.4 of its half-length,
+  // the shaft 0.8-1.6 times as long as the handle and 0.15-0.35 times as thick.
+  const double hz = v.size(0.05);
+  const double r = hz * v.in(0.15, 0.4, 0.32);
+  SuperquadricParameters handle = shape(r, r, hz, v.in(0.1, 0.5, 0.4), v.round(), 0.0, 0.0, hz);
+  handle.kx = handle.ky = v.handle_taper();
+  const double sr = r * v.in(0.15, 0.35, 0.25), sz = hz * v.in(0.8, 1.6, 1.2);
+  SuperquadricParameters shaft = shape(sr, sr, sz, v.flat(), v.round(), 0.0, 0.0, 2.0 * hz + sz - 0.01);
   return {{handle, shaft}, {"handle", "shaft"}, 0,
-          "a screwdriver is turned by its handle, thick enough for a power grasp; the shaft is the working "
-          "end (thesis fig. B.3a)"};
+          "a screwdriver is turned by its handle, thick enough for a power grasp; the shaft, several "
+          "times thinner, is the working end (thesis fig. B.3a)"};
 }
 
 Built hammer(Vary& v) {
+  // Hammers and mallets: the head's radius runs from about the handle's thickness to twice it
+  // (a rubber mallet's head), its half-length from a third to half of the handle's.
   const double hz = v.size(0.15);
+  const double ht = v.size(0.013);
   SuperquadricParameters handle =
-      shape(v.size(0.015), v.size(0.011), hz, v.in(0.3, 0.5, 0.4), v.in(0.4, 0.6, 0.5), 0.0, 0.0, hz);
-  const double r = v.size(0.016), len = v.size(0.055);
-  SuperquadricParameters head = shape(r, r, len, 0.2, 1.0, 0.0, 0.0, 2.0 * hz - 0.6 * r);
+      shape(ht * v.in(1.0, 1.4, 1.15), ht, hz, v.in(0.2, 0.9, 0.4), v.in(0.4, 1.0, 0.5), 0.0, 0.0, hz);
+  handle.kx = handle.ky = v.handle_taper();
+  const double r = ht * v.in(0.9, 2.0, 1.25), len = hz * v.in(0.25, 0.45, 0.37);
+  SuperquadricParameters head = shape(r, r, len, v.in(0.1, 0.5, 0.2), v.round(), 0.0, 0.0, 2.0 * hz - 0.6 * r);
   head.rotation = z_along_x();
   return {{handle, head}, {"handle", "head"}, 0,
-          "a hammer is swung by its long handle, gripped away from the heavy head that strikes "
+          "a hammer or a mallet is swung by its long handle, gripped away from the heavy head that strikes "
           "(thesis fig. B.3c)"};
 }
 
 Built frying_pan(Vary& v) {
   const double r = v.size(0.12), hz = v.size(0.025);
-  SuperquadricParameters pan = shape(r, r, hz, 0.1, 1.0, 0.0, 0.0, hz);
+  SuperquadricParameters pan = shape(r, r, hz, v.flat(), v.round(), 0.0, 0.0, hz);
   const double len = v.size(0.09);
-  SuperquadricParameters handle = shape(v.size(0.010), v.size(0.014), len, v.in(0.2, 0.4, 0.3), v.in(0.4, 0.6, 0.5),
+  SuperquadricParameters handle = shape(v.size(0.010), v.size(0.014), len, v.in(0.2, 0.9, 0.3), v.in(0.3, 1.0, 0.5),
                                         r + len - 0.015, 0.0, 1.2 * hz);
   handle.rotation = z_along_x();
+  handle.kx = handle.ky = v.handle_taper();
   return {{pan, handle}, {"pan", "handle"}, 1,
           "a frying pan is held by its long handle, away from the hot, wide pan"};
 }
 
 Built spoon(Vary& v) {
   const double bx = v.size(0.035);
-  SuperquadricParameters bowl = shape(bx, v.size(0.022), v.size(0.008), v.in(0.8, 1.0, 1.0), 1.0, 0.0, 0.0, 0.0);
+  SuperquadricParameters bowl = shape(bx, v.size(0.022), v.size(0.008), v.in(0.8, 1.0, 1.0), v.round(), 0.0, 0.0, 0.0);
   const double len = v.size(0.075);
   SuperquadricParameters handle = shape(v.size(0.004, 0.9, 1.2), v.size(0.009), len, v.in(0.2, 0.4, 0.3),
                                         v.in(0.2, 0.4, 0.3), bx + len - 0.012, 0.0, 0.002);
@@ -177,46 +199,60 @@ Built spoon(Vary& v) {
 }
 
 Built knife(Vary& v) {
-  const double len = v.size(0.09);
+  // From paring knives (blade shorter than the handle) to chef's knives (nearly twice as long).
+  const double hl = v.size(0.055);
+  const double len = hl * v.in(1.3, 2.0, 1.64);
   SuperquadricParameters blade =
-      shape(v.size(0.014), v.size(0.003, 0.9, 1.2), len, 0.1, 0.1, len - 0.008, 0.0, 0.0);
+      shape(v.size(0.014), v.size(0.003, 0.6, 1.2), len, 0.1, 0.1, len - 0.008, 0.0, 0.0);
   blade.rotation = z_along_x();  // local x (blade height) vertical, y the thickness
   blade.kx = -v.in(0.2, 0.5, 0.3);  // the blade narrows towards its tip (+x)
-  const double hl = v.size(0.055);
+  // Straight (a file, a bread knife) or curving up to the tip (a chef's or a skinning knife).
+  const double curve = v.in(0.0, 0.6, 0.0);
+  if (curve > 0.05) {
+    blade.k = curve / len;
+    blade.alpha = M_PI;  // bends towards local -x: world +z, the back of the blade
+  }
+  // Handles from square-ended to rounded (e1 0.2-0.9).
   SuperquadricParameters handle =
-      shape(v.size(0.012), v.size(0.009), hl, v.in(0.2, 0.4, 0.3), v.in(0.4, 0.6, 0.5), -hl + 0.008, 0.0, 0.0);
+      shape(v.size(0.012), v.size(0.009), hl, v.in(0.2, 0.9, 0.3), v.in(0.4, 0.9, 0.5), -hl + 0.008, 0.0, 0.0);
+  handle.kx = handle.ky = v.handle_taper();
   handle.rotation = z_along_x();
   return {{blade, handle}, {"blade", "handle"}, 1,
-          "a knife is held by its thicker handle; the flat blade cuts"};
+          "a knife is held by its thicker handle; the flat blade, straight or curved, cuts"};
 }
 
 Built brandy_glass(Vary& v) {
-  const double fz = v.size(0.005), fr = v.size(0.03);
-  SuperquadricParameters foot = shape(fr, fr, fz, 0.2, 1.0, 0.0, 0.0, fz);
+  // The base is a small flat foot, or a short stem (at most 0.3 of the bowl's height) where foot
+  // and stem merge into one small part.
   const double br = v.size(0.045), bz = v.size(0.05);
-  SuperquadricParameters bowl = shape(br, br, bz, v.in(0.8, 1.0, 1.0), 1.0, 0.0, 0.0, 2.0 * fz + bz - 0.008);
+  const bool stem = v.in(0.0, 1.0, 0.0) < 0.5;
+  const double fz = stem ? bz * v.in(0.1, 0.25, 0.2) : v.size(0.005);
+  const double fr = stem ? v.size(0.007, 0.7, 1.4) : v.size(0.03);
+  SuperquadricParameters foot = shape(fr, fr, fz, v.flat(), v.round(), 0.0, 0.0, fz);
+  SuperquadricParameters bowl = shape(br, br, bz, v.in(0.8, 1.0, 1.0), v.round(), 0.0, 0.0, 2.0 * fz + bz - 0.008);
   bowl.kx = bowl.ky = v.in(-0.15, 0.05, 0.0);
   return {{bowl, foot}, {"bowl", "foot"}, 0,
-          "a brandy glass is cupped by its bowl, which the hand warms; the foot is a small flat disc "
-          "(thesis 3.3, fig. 3.6c)"};
+          "a brandy glass is cupped by its bowl, which the hand warms; the base, a small flat foot or a "
+          "short stem, is too small to hold (thesis 3.3, fig. 3.6c)"};
 }
 
 Built cane(Vary& v) {
   const double r = v.size(0.012, 0.85, 1.2), hz = v.size(0.40, 0.85, 1.15);
-  SuperquadricParameters shaft = shape(r, r, hz, 0.3, 1.0, 0.0, 0.0, hz);
+  SuperquadricParameters shaft = shape(r, r, hz, v.in(0.1, 0.5, 0.3), v.round(), 0.0, 0.0, hz);
   const double radius = v.size(0.05), gamma = v.in(1.4, 1.7, 1.55);
   // The crook starts at the shaft's top and hooks over to the +x side.
   SuperquadricParameters crook = top_arc(r, r, radius, gamma, 2.0 * hz - r, radius * std::sin(gamma));
+  crook.e2 = shaft.e2;
   return {{shaft, crook}, {"shaft", "crook"}, 1,
           "a cane is held by its crook, where the palm rests on top of the long shaft"};
 }
 
 Built funnel(Vary& v) {
   const double r = v.size(0.06), hz = v.size(0.05);
-  SuperquadricParameters body = shape(r, r, hz, 0.1, 1.0, 0.0, 0.0, hz);
+  SuperquadricParameters body = shape(r, r, hz, v.flat(), v.round(), 0.0, 0.0, hz);
   body.kx = body.ky = v.in(0.5, 0.75, 0.65);  // a cone widening upwards
   const double sr = std::min(v.size(0.008), 0.8 * r * (1.0 - body.kx)), sz = v.size(0.04);
-  SuperquadricParameters spout = shape(sr, sr, sz, 0.1, 1.0, 0.0, 0.0, -sz + 0.01);
+  SuperquadricParameters spout = shape(sr, sr, sz, v.flat(), v.round(), 0.0, 0.0, -sz + 0.01);
   return {{body, spout}, {"body", "spout"}, 0,
           "a funnel is held by its tapered body; the thin spout goes into the neck being filled"};
 }
@@ -299,7 +335,7 @@ struct Entry {
 
 const std::vector<Entry>& training_entries() {
   static const std::vector<Entry> entries = {
-      {"mug", mug},         {"bucket", bucket},         {"handbag", handbag},
+      {"mug", mug},         {"bucket", bucket},         {"maraca", maraca},
       {"bottle", bottle},   {"screwdriver", screwdriver}, {"hammer", hammer},
       {"frying_pan", frying_pan}, {"spoon", spoon},     {"knife", knife},
       {"brandy_glass", brandy_glass}, {"cane", cane},   {"funnel", funnel},

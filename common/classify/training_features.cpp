@@ -120,17 +120,22 @@ ObjectFeatures object_features(const LabelledObjectSpec& spec, const TrainingFea
   const std::vector<int> map = match_parts(s, object.vertex_labels, parts, options.min_part_purity);
   ObjectFeatures out;
   Eigen::VectorXi labels = object.vertex_labels;
+  Eigen::VectorXi face_labels = object.face_labels;
   if (!map.empty()) {
     for (Eigen::Index i = 0; i < labels.size(); ++i) labels(i) = map[static_cast<size_t>(s.vertex_labels(i))];
+    for (Eigen::Index i = 0; i < face_labels.size(); ++i) {
+      face_labels(i) = map[static_cast<size_t>(s.face_labels(i))];
+    }
     out.source = FeatureSource::kSegmented;
   } else {
     out.source = FeatureSource::kGeneratorLabels;
   }
-  const std::vector<SuperquadricFitResult> fits = fit_mesh_parts(v, labels, parts, options.fit);
+  const std::vector<PartModel> fits =
+      model_mesh_parts(v, object.mesh.faces(), labels, face_labels, parts, options.part, options.fit);
   std::vector<Superquadric> models;
-  for (const SuperquadricFitResult& f : fits) {
-    if (f.status != SuperquadricFitStatus::kOk) ++out.failed_fits;
-    models.push_back(f.superquadric);
+  for (const PartModel& f : fits) {
+    if (f.fit.status != SuperquadricFitStatus::kOk) ++out.failed_fits;
+    models.push_back(f.coded);
   }
   const Eigen::MatrixXd codes = code_parts(models);
   out.example.category = spec.category;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "classify/handle_classifier.h"
+#include "classify/part_model.h"
 #include "classify/training_archetypes.h"
 #include "segmentation/chen_segmentation.h"
 #include "superquadric/fit_superquadric.h"
@@ -32,6 +33,7 @@ struct TrainingFeatureOptions {
   double min_part_purity = 0.8;      ///< a segmented part counts as a generator part if at least this share of its vertices carry that label
   ChenSegmentationOptions segmentation;  ///< segmenter options (threads forced to 1 per object)
   SuperquadricFitOptions fit;        ///< fitter options
+  PartModelOptions part;             ///< surface samples per part and size bound: the coding find_mesh_handle uses
 };
 
 /// Where one training example's part models came from.
@@ -62,7 +64,7 @@ TwoPartExample ground_truth_example(const LabelledObjectSpec& spec);
 TrainingFeatures ground_truth_training_features(int variants = 72, std::uint64_t seed = 1);
 
 /// The training set through the real pipeline: generate the mesh (make_superquadric_assembly),
-/// segment_chen, fit each part; where the segmentation does not give two parts that match the
+/// segment_chen, model each part (model_mesh_parts, as find_mesh_handle does); where the segmentation does not give two parts that match the
 /// generator's (purity, distinct labels), fit the generator's labelled parts instead and count
 /// it. Deterministic whatever the thread count. Minutes for 864 objects on two cores.
 /// @param progress if set, called after each object with (done, total) from a worker thread (serialised).

@@ -10,6 +10,8 @@ target_sources(gbc_common PRIVATE
   mesh_intake_error.cpp
   mesh_file_scan.cpp
   mesh_report.cpp
+  read_mesh_file.cpp
+  intake_mesh.cpp
   load_mesh.cpp
   write_ply.cpp
   read_labeled_ply.cpp

@@ -41,13 +41,9 @@ struct LoadedMesh {
   MeshCleaningDiagnostics cleaning;  ///< what cleaning changed
 };
 
-/// Loads an OBJ, PLY (ascii/binary), STL (ascii/binary), OFF, glTF or GLB file.
-///
-/// The bytes are first validated by scan_mesh_file (format by content, header counts against
-/// the file size and the limits, numbers, finiteness, index ranges), so assimp never sees a
-/// hostile header; then assimp (triangulating, validating) reads them, all sub-meshes are
-/// merged with their node transforms, and the result is cleaned (clean_mesh), oriented
-/// (orient_faces), converted to metres and described (describe_mesh). assimp's own
+/// Loads an OBJ, PLY (ascii/binary), STL (ascii/binary), OFF, glTF or GLB file: read_mesh_file
+/// (validated bytes, then assimp, sub-meshes merged) followed by intake_mesh (clean_mesh,
+/// orient_faces, unit decision, metres, describe_mesh, vertex normals). assimp's own
 /// JoinIdenticalVertices is not used: it compares normals and UVs and merges within an
 /// absolute 1e-5, whereas clean_mesh welds exact positions of the merged mesh.
 ///

@@ -7,26 +7,16 @@
 
 #include "classify/handle_classifier.h"
 #include "classify/mesh_handle.h"
-#include "grasp/force_closure_certificate.h"
-#include "grasp/grasp_planner.h"
-#include "grasp/hand_grasp.h"
-#include "grasp/hand_model.h"
+#include "pipeline/plan_on_handle.h"
 #include "segmentation/mesh_segmentation.h"
 
 namespace gbc {
 
 /// What plan_object does: the whole pipeline of one object (segment -> fit -> classify -> plan
-/// -> verify), the library call `gbc plan` and the services share.
-struct PlanObjectOptions {
+/// -> verify), the library call `gbc plan` and the services share. The planning fields
+/// (planner, hand, approach_directions, min_reachable, check, progress) are HandlePlanOptions'.
+struct PlanObjectOptions : HandlePlanOptions {
   MeshHandleOptions handle;            ///< segmentation (segment_chen) and fitter options
-  GraspPlannerOptions planner;         ///< fingers, mu / edges, budgets, seed (part and finger_candidates are set here)
-  std::optional<HandModel> hand;       ///< a hand model: plan_hand_grasp along the handle's fitted axis; none: free fingertips
-  int approach_directions = 8;         ///< with a hand: HandGraspOptions::approach_directions
-  int min_reachable = 3;               ///< with a hand: HandGraspOptions::min_reachable
-  CertificateCheckOptions check;       ///< tolerances of the final verify_certificate
-  /// Called at the start of each stage ("segmentation", "fitting", "classification", "planning",
-  /// "verification") with a one-line description; may be empty. For progress reports only.
-  std::function<void(const std::string& stage, const std::string& detail)> progress;
 };
 
 /// Wall time of each stage, milliseconds.
@@ -40,24 +30,12 @@ struct PlanObjectTimings {
   double total = 0.0;            ///< the whole call
 };
 
-/// Outcome of plan_object. Expected failures (no grasp on the handle, a hand that cannot reach
-/// it) are statuses in `grasp`, never exceptions.
-struct PlanObjectResult {
+/// Outcome of plan_object: the planning fields are HandlePlan's (contacts, certificate check,
+/// hand placement). Expected failures (no grasp on the handle, a hand that cannot reach it) are
+/// statuses in `grasp`, never exceptions.
+struct PlanObjectResult : HandlePlan {
   MeshHandle handle;                          ///< parts, fits, codes and the handle choice
-  Eigen::Vector3d center_of_mass = Eigen::Vector3d::Zero();  ///< volume centroid of the whole mesh, m (torque reference)
-  std::vector<int> candidate_vertices;        ///< mesh vertex of each planner candidate row (the handle's vertices with a usable normal)
-  GraspPlanResult grasp;                      ///< the plan; contacts in metres, object frame, outward normals, part = handle
-  std::vector<int> contact_vertices;          ///< mesh vertex of each contact (same order as grasp.contacts)
-  bool used_hand = false;                     ///< true when options.hand was given
-  HandleAxis handle_axis;                     ///< the handle's fitted superquadric axis (centre, third rotation column)
-  PalmPlacement palm;                         ///< with a hand: the placement of the grasp (or the best failed one)
-  int placements_tried = 0;                   ///< with a hand: placements examined
-  int placements_planned = 0;                 ///< with a hand: placements where every finger reached enough candidates
-  CertificateCheck check;                     ///< verify_certificate of grasp.certificate (invalid when there is no grasp)
   PlanObjectTimings timings_ms;               ///< per stage
-
-  /// A force-closure grasp whose certificate verified.
-  bool certified() const { return grasp.status == GraspStatus::kForceClosure && grasp.has_certificate && check.valid; }
 };
 
 /// Segment (segment_chen with options.handle.segmentation) -> fit -> classify (find_mesh_handle)

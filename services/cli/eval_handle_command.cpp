@@ -90,7 +90,7 @@ int run_eval_handle(const std::vector<std::string>& args) {
       const Eigen::MatrixXd& v = loaded.mesh.vertices();
       MeshSegmentation s = run_segmentation(cmd, v, loaded.mesh.faces());
       const double seg_seconds = s.diagnostics.seconds_total;
-      const MeshHandle h = find_mesh_handle(v, std::move(s), *model);
+      const MeshHandle h = find_mesh_handle(v, loaded.mesh.faces(), std::move(s), *model);
       const SurfaceClosestPoint surface(v, loaded.mesh.faces());
       const SurfaceClosestPoint::Hit near = surface.closest(grasp);
       const int grasp_part = h.segmentation.face_labels(near.face);

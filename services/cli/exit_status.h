@@ -11,6 +11,7 @@ enum ExitStatus : int {
   kExitOutputError = 3,    ///< an output file could not be written
   kExitNoGrasp = 4,        ///< `gbc plan`: no force-closure grasp on the handle (NO_GRASP, any reason)
   kExitUnverified = 5,     ///< `gbc plan`: a grasp was found but its certificate did not verify (a bug)
+  kExitTimeout = 6,        ///< `gbc submit`, `gbc watch`: a result did not arrive in time (TIMEOUT)
 };
 
 }  // namespace gbc::cli

@@ -26,6 +26,11 @@ const Subcommand kSubcommands[] = {
     {"handle", "segment, fit and classify: which part of a mesh a person grasps", gbc::cli::run_handle},
     {"eval-handle", "score the chosen handle against workshop-tools grasp frames", gbc::cli::run_eval_handle},
     {"plan", "segment, fit, classify and plan: a certified force-closure grasp on the handle", gbc::cli::run_plan},
+    {"submit", "send meshes to the running services and print their grasps", gbc::cli::run_submit},
+    {"status", "list the running service instances from their heartbeats", gbc::cli::run_status},
+    {"watch", "a robot-controller example: receive grasps, verify their certificates", gbc::cli::run_watch},
+    {"record", "store every sample of gbc topics in an SQLite file (rosbag2-like)", gbc::cli::run_record},
+    {"replay", "publish a recording again with its original timing", gbc::cli::run_replay},
 };
 
 void print_overview(std::ostream& out) {

@@ -101,7 +101,7 @@ int run_handle(const std::vector<std::string>& args) {
   }
   const Eigen::MatrixXd& v = loaded.mesh.vertices();
   MeshSegmentation s = run_segmentation(cmd, v, loaded.mesh.faces());
-  const MeshHandle h = find_mesh_handle(v, std::move(s), model);
+  const MeshHandle h = find_mesh_handle(v, loaded.mesh.faces(), std::move(s), model);
   const double file_units_per_metre = 1.0 / metres_per_unit(loaded.report.unit);
   if (cmd.has_option("--out")) {
     try {

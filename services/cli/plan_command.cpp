@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -10,13 +11,17 @@
 
 #include "classify/handle_classifier.h"
 #include "command_line.h"
+#include "dds/grasp_result_convert.h"
+#include "dds/part_models_convert.h"
 #include "exit_status.h"
+#include "grasp_result_json.h"
 #include "grasp/contact_wrenches.h"
 #include "grasp/hand_model.h"
 #include "mesh/load_mesh.h"
 #include "pipeline/plan_object.h"
 #include "segment_options.h"
 #include "subcommands.h"
+#include "viz/render_grasp.h"
 
 namespace gbc::cli {
 
@@ -36,8 +41,6 @@ std::string exit_status_help() {
   return out.str();
 }
 
-nlohmann::json vec(const Eigen::Vector3d& v) { return nlohmann::json::array({v(0), v(1), v(2)}); }
-
 std::string vtext(const Eigen::Vector3d& v, const char* format = "%.4g") {
   std::string out = "(";
   for (int k = 0; k < 3; ++k) {
@@ -53,9 +56,6 @@ std::string wrench_id_text(const WrenchId& id) {
   return "f" + std::to_string(id.finger) + (id.edge == WrenchId::kNormalWrench ? "/n" : "/e" + std::to_string(id.edge));
 }
 
-nlohmann::json wrench_id_json(const WrenchId& id) {
-  return {{"finger", id.finger}, {"edge", id.edge == WrenchId::kNormalWrench ? nlohmann::json("normal") : nlohmann::json(id.edge)}};
-}
 
 const char* status_text(const PlanObjectResult& r) {
   if (r.certified()) return "OK";
@@ -110,6 +110,7 @@ int run_plan(const std::vector<std::string>& args) {
                  "auto");
   cmd.add_option("--model", "MODEL.yml", "handle model (gbc train)", GBC_DEFAULT_HANDLE_MODEL);
   cmd.add_option("--json", "OUT.json", "write the result as JSON");
+  cmd.add_option("--png", "OUT.png", "write a picture of the grasp (two views, parts coloured, the handle bright, contacts red)");
   cmd.add_option("--units", "m|mm|auto", "unit of the input coordinates (as in gbc inspect)", "auto");
   add_segment_options(cmd);
   cmd.parse(args);
@@ -256,97 +257,45 @@ int run_plan(const std::vector<std::string>& args) {
   }
 
   if (cmd.has_option("--json")) {
-    nlohmann::json j;
-    j["status"] = status_text(r);
-    j["reason"] = to_string(r.grasp.reason);
-    j["why"] = r.grasp.why;
-    j["file"] = loaded.report.file;
-    j["units"] = unit;
-    j["mu"] = w.mu;
-    j["edges"] = w.edges;
-    j["torque_length"] = w.torque_length * out_scale;
-    j["fingers"] = options.planner.fingers;
-    j["seed"] = options.planner.seed;
-    j["center_of_mass"] = vec(r.center_of_mass * out_scale);
-    nlohmann::json parts = nlohmann::json::array();
+    // The same document `gbc submit --json` prints for the services' answer: the in-process result
+    // goes through the planner service's own conversion to a GraspResult.
+    gbc::msg::GraspResult result;
+    result.object_id(std::filesystem::path(cmd.positional()[0]).stem().string());
+    dds::GraspResultContext context;
+    context.handle = handle;
+    context.model_version = h.choice.model_version;
+    context.unit_scale = metres_per_file_unit;
+    if (r.used_hand) context.hand_name = options.hand->name;
     for (int i = 0; i < h.segmentation.num_parts(); ++i) {
-      const SuperquadricFitResult& fit = h.fits[static_cast<size_t>(i)];
-      parts.push_back({{"label", i},
-                       {"shape", to_string(fit.shape)},
-                       {"fit_status", to_string(fit.status)},
-                       {"score", h.choice.scores[static_cast<size_t>(i)]},
-                       {"vertices", h.segmentation.parts[static_cast<size_t>(i)].vertices.size()}});
+      const gbc::msg::PartModel m = dds::to_part_model(h.fits[static_cast<size_t>(i)], i);
+      gbc::msg::PartReport p;
+      p.part_id(static_cast<uint16_t>(i));
+      p.shape(m.shape());
+      p.fit_status(m.fit_status());
+      p.score(h.choice.scores[static_cast<size_t>(i)]);
+      p.vertex_count(static_cast<uint32_t>(h.segmentation.parts[static_cast<size_t>(i)].vertices.size()));
+      context.parts.push_back(p);
     }
-    j["parts"] = parts;
-    if (handle >= 0) {
-      const SuperquadricFitResult& fit = h.fits[static_cast<size_t>(handle)];
-      j["handle"] = {{"part", handle},
-                     {"score", h.choice.scores[static_cast<size_t>(handle)]},
-                     {"scores", h.choice.scores},
-                     {"shape", to_string(fit.shape)},
-                     {"model_version", h.choice.model_version},
-                     {"candidates", r.candidate_vertices.size()},
-                     {"axis", {{"point", vec(r.handle_axis.point * out_scale)},
-                               {"direction", vec(r.handle_axis.direction.normalized())}}}};
-    } else {
-      j["handle"] = nullptr;
-    }
-    nlohmann::json contacts = nlohmann::json::array();
-    for (size_t i = 0; i < r.grasp.contacts.size(); ++i) {
-      const Contact& c = r.grasp.contacts[i];
-      const Eigen::Matrix3Xd cone = friction_cone_edges(c.normal(), w);
-      nlohmann::json edges_json = nlohmann::json::array();
-      for (Eigen::Index k = 0; k < cone.cols(); ++k) edges_json.push_back(vec(cone.col(k)));
-      contacts.push_back({{"finger", i},
-                          {"position", vec(c.position() * out_scale)},
-                          {"normal", vec(c.normal())},
-                          {"part", c.part()},
-                          {"cone_edges", edges_json}});
-    }
-    j["contacts"] = contacts;
-    const bool found = r.grasp.status == GraspStatus::kForceClosure;
-    j["quality"] = found && std::isfinite(r.grasp.ferrari_canny) ? nlohmann::json(r.grasp.ferrari_canny) : nlohmann::json(nullptr);
-    j["basis_quality"] = found ? nlohmann::json(r.grasp.basis_quality) : nlohmann::json(nullptr);
-    if (found && r.grasp.has_certificate) {
-      const ForceClosureCertificate& cert = r.grasp.certificate;
-      nlohmann::json basis = nlohmann::json::array();
-      for (const WrenchId& id : cert.basis) basis.push_back(wrench_id_json(id));
-      std::vector<double> beta(cert.coefficients.data(), cert.coefficients.data() + 6);
-      j["certificate"] = {{"basis", basis},
-                          {"gamma", wrench_id_json(cert.gamma)},
-                          {"coefficients", beta},
-                          {"verified", r.check.valid},
-                          {"reason", r.check.reason},
-                          {"hadamard_ratio", r.check.hadamard_ratio},
-                          {"max_coefficient", r.check.max_coefficient},
-                          {"residual", r.check.residual}};
-    } else {
-      j["certificate"] = nullptr;
-    }
-    if (r.used_hand) {
-      j["hand"] = {{"name", options.hand->name},
-                   {"placements_tried", r.placements_tried},
-                   {"placements_planned", r.placements_planned},
-                   {"palm_origin", vec(r.palm.origin * out_scale)},
-                   {"palm_approach", vec(r.palm.rotation.col(2))},
-                   {"palm_x", vec(r.palm.rotation.col(0))}};
-    } else {
-      j["hand"] = nullptr;
-    }
-    j["search"] = {{"first_draws", r.grasp.first_draws},
-                   {"rejected_geometry", r.grasp.rejected_geometry},
-                   {"rejected_threshold", r.grasp.rejected_threshold},
-                   {"nth_tests", r.grasp.nth_tests},
-                   {"grasps_found", r.grasp.grasps_found},
-                   {"elapsed_ms", r.grasp.elapsed_ms}};
-    j["timings_ms"] = {{"load", load_ms},
-                       {"mass_properties", r.timings_ms.mass_properties},
-                       {"segmentation", r.timings_ms.segmentation},
-                       {"fitting", r.timings_ms.fitting},
-                       {"classification", r.timings_ms.classification},
-                       {"planning", r.timings_ms.planning},
-                       {"verification", r.timings_ms.verification},
-                       {"total", total_ms}};
+    dds::fill_grasp_result(r, options, context, result);
+    gbc::msg::PipelineTrace trace;
+    trace.segment().elapsed_ms(r.timings_ms.segmentation);
+    trace.fit().elapsed_ms(r.timings_ms.fitting);
+    trace.classify().elapsed_ms(r.timings_ms.classification);
+    std::vector<gbc::msg::StepTiming> steps(3);
+    steps[0].name("mass_properties");
+    steps[0].elapsed_ms(r.timings_ms.mass_properties);
+    steps[1].name("planning");
+    steps[1].elapsed_ms(r.timings_ms.planning);
+    steps[2].name("verification");
+    steps[2].elapsed_ms(r.timings_ms.verification);
+    trace.plan().steps(steps);
+    trace.plan().elapsed_ms(r.timings_ms.mass_properties + r.timings_ms.planning + r.timings_ms.verification);
+    trace.total_ms(total_ms);
+    result.trace(trace);
+    GraspJsonContext json_context;
+    json_context.file = loaded.report.file;
+    json_context.load_ms = load_ms;
+    const nlohmann::json j = grasp_result_json(result, json_context);
     std::ofstream out(cmd.option("--json"));
     out << j.dump(2) << "\n";
     if (!out) {
@@ -354,6 +303,15 @@ int run_plan(const std::vector<std::string>& args) {
       return kExitOutputError;
     }
     std::cout << "wrote " << cmd.option("--json") << "\n";
+  }
+  if (cmd.has_option("--png")) {
+    try {
+      write_grasp_png(cmd.option("--png"), v, f, h.segmentation.vertex_labels, handle, r.grasp.contacts);
+    } catch (const std::runtime_error& e) {
+      std::cerr << "gbc plan: " << e.what() << "\n";
+      return kExitOutputError;
+    }
+    std::cout << "wrote " << cmd.option("--png") << "\n";
   }
   if (r.certified()) return kExitOk;
   return r.grasp.status == GraspStatus::kForceClosure ? kExitUnverified : kExitNoGrasp;

@@ -16,5 +16,10 @@ int run_train(const std::vector<std::string>& args);
 int run_handle(const std::vector<std::string>& args);
 int run_eval_handle(const std::vector<std::string>& args);
 int run_plan(const std::vector<std::string>& args);
+int run_submit(const std::vector<std::string>& args);
+int run_status(const std::vector<std::string>& args);
+int run_watch(const std::vector<std::string>& args);
+int run_record(const std::vector<std::string>& args);
+int run_replay(const std::vector<std::string>& args);
 
 }  // namespace gbc::cli

@@ -63,7 +63,7 @@ struct Endpoints {
 Endpoints make_endpoints(fdds::DomainParticipant* p, MemoryManagementPolicy_t policy) {
   Endpoints e;
   const std::string topic_name = "gbc_test/MeshRequest/" + std::to_string(getpid());
-  fdds::TypeSupport type(new gbc::MeshRequestPubSubType());
+  fdds::TypeSupport type(new gbc::msg::MeshRequestPubSubType());
   if (type.register_type(p) != ReturnCode_t::RETCODE_OK) return e;
   fdds::Topic* topic = p->create_topic(topic_name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
   fdds::Publisher* pub = p->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
@@ -107,10 +107,10 @@ TEST(MeshRequestDds, LargeMeshArrivesWithPreallocatedWithRealloc) {
   ASSERT_NE(e.reader, nullptr);
   ASSERT_TRUE(wait_matched(e.writer));
 
-  gbc::MeshRequest in = gbc_test::make_mesh_request();
+  gbc::msg::MeshRequest in = gbc_test::make_mesh_request();
   ASSERT_EQ(e.writer->write(&in), true);
   ASSERT_TRUE(e.reader->wait_for_unread_message(eprosima::fastrtps::Duration_t(10, 0)));
-  gbc::MeshRequest out;
+  gbc::msg::MeshRequest out;
   fdds::SampleInfo info;
   ASSERT_EQ(e.reader->take_next_sample(&out, &info), ReturnCode_t::RETCODE_OK);
   ASSERT_TRUE(info.valid_data);
@@ -124,8 +124,8 @@ TEST(MeshRequestDds, PreallocatedHistoryRefusesALargeMesh) {
   ASSERT_NE(participant.get(), nullptr);
   Endpoints e = make_endpoints(participant.get(), MemoryManagementPolicy_t::PREALLOCATED_MEMORY_MODE);
   ASSERT_NE(e.writer, nullptr);
-  gbc::MeshRequest big = gbc_test::make_mesh_request();
+  gbc::msg::MeshRequest big = gbc_test::make_mesh_request();
   EXPECT_FALSE(e.writer->write(&big));
-  gbc::MeshRequest tiny = gbc_test::make_mesh_request(4, 4);  // 16 vertices fit in m_typeSize
+  gbc::msg::MeshRequest tiny = gbc_test::make_mesh_request(4, 4);  // 16 vertices fit in m_typeSize
   EXPECT_TRUE(e.writer->write(&tiny));
 }

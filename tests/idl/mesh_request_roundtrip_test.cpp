@@ -44,26 +44,25 @@ void expect_same_bytes(const Vec& a, const Vec& b, const char* what) {
 }  // namespace
 
 TEST(MeshRequest, RoundTrips200kVertices) {
-  gbc::MeshRequest in = gbc_test::make_mesh_request();
+  gbc::msg::MeshRequest in = gbc_test::make_mesh_request();
   ASSERT_EQ(in.vertices().size(), 3u * 200000u);
   ASSERT_EQ(in.triangles().size(), 3u * 400000u);
 
   uint32_t length = 0;
-  const gbc::MeshRequest out = round_trip<gbc::MeshRequestPubSubType>(in, &length);
-  // 4 encapsulation + 3 x 600k floats/indices x 4 bytes + 1.2M indices x 4 bytes + small fields.
-  EXPECT_GT(length, (2u * 600000u + 1200000u) * 4u);
-  EXPECT_LT(length, (2u * 600000u + 1200000u) * 4u + 512u);
+  const gbc::msg::MeshRequest out = round_trip<gbc::msg::MeshRequestPubSubType>(in, &length);
+  // 4 encapsulation + 600k floats x 4 bytes + 1.2M indices x 4 bytes + small fields.
+  EXPECT_GT(length, (600000u + 1200000u) * 4u);
+  EXPECT_LT(length, (600000u + 1200000u) * 4u + 512u);
 
   EXPECT_TRUE(out == in);
   EXPECT_EQ(out.request_id(), in.request_id());
   EXPECT_EQ(out.object_id(), in.object_id());
   EXPECT_EQ(out.stamp_ns(), in.stamp_ns());
   EXPECT_EQ(out.source_name(), in.source_name());
-  EXPECT_EQ(out.units(), gbc::UNIT_MILLIMETRE);
+  EXPECT_EQ(out.units(), gbc::msg::UNIT_MILLIMETRE);
   EXPECT_EQ(out.timeout_ms(), 30000u);
   expect_same_bytes(out.vertices(), in.vertices(), "vertices");
   expect_same_bytes(out.triangles(), in.triangles(), "triangles");
-  expect_same_bytes(out.normals(), in.normals(), "normals");
   for (size_t i = 0; i < in.vertices().size(); ++i) {
     ASSERT_EQ(out.vertices()[i], in.vertices()[i]) << "vertex coordinate " << i;
   }
@@ -73,7 +72,7 @@ TEST(MeshRequest, RoundTrips200kVertices) {
   EXPECT_EQ(out.options().finger_count(), 4u);
   EXPECT_EQ(out.options().friction_coefficient(), 0.5);
   EXPECT_EQ(out.options().cone_edges(), 3u);
-  EXPECT_EQ(out.options().segmentation(), gbc::SEGMENTATION_WATERSHED);
+  EXPECT_EQ(out.options().segmentation(), gbc::msg::SEGMENTATION_WATERSHED);
   EXPECT_EQ(out.options().seed(), 0x9e3779b97f4a7c15ULL);
   EXPECT_EQ(out.options().max_attempts(), 200u);
   EXPECT_TRUE(out.options().use_hand_model());
@@ -85,8 +84,8 @@ TEST(MeshRequest, RoundTrips200kVertices) {
 // report the overflow (false) rather than crash, and the type must say it is unbounded so that
 // Fast DDS neither preallocates m_typeSize-sized payloads for data sharing nor trusts it.
 TEST(MeshRequest, UnboundedTypeIsSizedPerSample) {
-  gbc::MeshRequestPubSubType type;
-  gbc::MeshRequest mesh = gbc_test::make_mesh_request();
+  gbc::msg::MeshRequestPubSubType type;
+  gbc::msg::MeshRequest mesh = gbc_test::make_mesh_request();
   const uint32_t real = type.getSerializedSizeProvider(&mesh)();
   EXPECT_LT(type.m_typeSize, real / 100);
   EXPECT_FALSE(type.is_bounded());
@@ -101,15 +100,15 @@ TEST(MeshRequest, UnboundedTypeIsSizedPerSample) {
 }
 
 TEST(MeshRequest, EmptyRequestRoundTrips) {
-  gbc::MeshRequest in;  // zero-initialised: every field at its documented default
-  EXPECT_EQ(in.units(), gbc::UNIT_AUTO);
-  EXPECT_EQ(in.options().segmentation(), gbc::SEGMENTATION_DEFAULT);
-  EXPECT_TRUE(round_trip<gbc::MeshRequestPubSubType>(in) == in);
+  gbc::msg::MeshRequest in;  // zero-initialised: every field at its documented default
+  EXPECT_EQ(in.units(), gbc::msg::UNIT_AUTO);
+  EXPECT_EQ(in.options().segmentation(), gbc::msg::SEGMENTATION_DEFAULT);
+  EXPECT_TRUE(round_trip<gbc::msg::MeshRequestPubSubType>(in) == in);
 }
 
 TEST(SegmentedMesh, RoundTrips) {
-  gbc::SegmentedMesh in = gbc_test::make_segmented_mesh();
-  const gbc::SegmentedMesh out = round_trip<gbc::SegmentedMeshPubSubType>(in);
+  gbc::msg::SegmentedMesh in = gbc_test::make_segmented_mesh();
+  const gbc::msg::SegmentedMesh out = round_trip<gbc::msg::SegmentedMeshPubSubType>(in);
   EXPECT_TRUE(out == in);
   expect_same_bytes(out.vertices(), in.vertices(), "vertices");
   expect_same_bytes(out.part_labels(), in.part_labels(), "part_labels");
@@ -124,23 +123,23 @@ TEST(SegmentedMesh, RoundTrips) {
 }
 
 TEST(PartModels, RoundTrips) {
-  gbc::PartModels in = gbc_test::make_part_models();
-  const gbc::PartModels out = round_trip<gbc::PartModelsPubSubType>(in);
+  gbc::msg::PartModels in = gbc_test::make_part_models();
+  const gbc::msg::PartModels out = round_trip<gbc::msg::PartModelsPubSubType>(in);
   EXPECT_TRUE(out == in);
   ASSERT_EQ(out.parts().size(), 3u);
-  const gbc::SuperquadricParameters& p = out.parts()[1].parameters();
+  const gbc::msg::SuperquadricParameters& p = out.parts()[1].parameters();
   const double fifteen[15] = {p.a1(), p.a2(), p.a3(), p.e1(), p.e2(), p.kx(), p.ky(), p.k(),
                               p.alpha(), p.px(), p.py(), p.pz(), p.phi(), p.theta(), p.psi()};
   const double expected[15] = {0.02, 0.024, 0.1, 0.1, 1.0, -0.2, 0.3, 4.0, 0.7, 0.002, -0.02, 0.03, 0.1, 1.2, -2.9};
   for (int i = 0; i < 15; ++i) EXPECT_DOUBLE_EQ(fifteen[i], expected[i]) << "parameter " << i;
-  EXPECT_EQ(out.parts()[1].shape(), gbc::SHAPE_BENT_CYLINDER);
+  EXPECT_EQ(out.parts()[1].shape(), gbc::msg::SHAPE_BENT_CYLINDER);
   EXPECT_FALSE(out.parts()[2].converged());
   EXPECT_EQ(out.trace().fit().instance(), "fitter-3@hostB");
 }
 
 TEST(HandleChoice, RoundTrips) {
-  gbc::HandleChoice in = gbc_test::make_handle_choice();
-  const gbc::HandleChoice out = round_trip<gbc::HandleChoicePubSubType>(in);
+  gbc::msg::HandleChoice in = gbc_test::make_handle_choice();
+  const gbc::msg::HandleChoice out = round_trip<gbc::msg::HandleChoicePubSubType>(in);
   EXPECT_TRUE(out == in);
   EXPECT_EQ(out.handle_part_id(), 1u);
   ASSERT_EQ(out.scores().size(), 3u);
@@ -150,48 +149,49 @@ TEST(HandleChoice, RoundTrips) {
 }
 
 TEST(GraspResult, RoundTrips) {
-  gbc::GraspResult in = gbc_test::make_grasp_result();
-  const gbc::GraspResult out = round_trip<gbc::GraspResultPubSubType>(in);
+  gbc::msg::GraspResult in = gbc_test::make_grasp_result();
+  const gbc::msg::GraspResult out = round_trip<gbc::msg::GraspResultPubSubType>(in);
   EXPECT_TRUE(out == in);
-  EXPECT_EQ(out.status(), gbc::STATUS_OK);
+  EXPECT_EQ(out.status(), gbc::msg::STATUS_OK);
   ASSERT_EQ(out.contacts().size(), 4u);
-  EXPECT_EQ(out.contacts()[3].face_index(), 1051u);
+  EXPECT_EQ(out.contacts()[3].vertex_index(), 1051u);
   EXPECT_EQ(out.contacts()[2].normal()[0], std::cos(3.0));
   EXPECT_EQ(out.quality().ferrari_canny(), 0.0456);
-  EXPECT_EQ(out.certificate().wrenches().size(), 72u);
-  EXPECT_EQ(out.certificate().basis()[5], 8u);
+  EXPECT_EQ(out.certificate().basis()[5].finger(), 2u);
+  EXPECT_EQ(out.certificate().basis()[5].edge(), 2);
+  EXPECT_EQ(out.certificate().gamma().edge(), -1);
   EXPECT_EQ(out.certificate().coefficients()[4], -2.0);
   EXPECT_EQ(out.trace().plan().instance(), "planner-2@hostC");
   EXPECT_EQ(out.trace().total_ms(), 1290.0);
 
-  gbc::GraspResult failed;
+  gbc::msg::GraspResult failed;
   failed.request_id("r-2");
-  failed.status(gbc::STATUS_INVALID_INPUT);
-  failed.failed_stage(gbc::STAGE_SEGMENT);
+  failed.status(gbc::msg::STATUS_INVALID_INPUT);
+  failed.failed_stage(gbc::msg::STAGE_SEGMENT);
   failed.message("mesh.off: vertex 12 has a NaN coordinate");
-  const gbc::GraspResult failed_out = round_trip<gbc::GraspResultPubSubType>(failed);
+  const gbc::msg::GraspResult failed_out = round_trip<gbc::msg::GraspResultPubSubType>(failed);
   EXPECT_TRUE(failed_out == failed);
-  EXPECT_EQ(failed_out.failed_stage(), gbc::STAGE_SEGMENT);
+  EXPECT_EQ(failed_out.failed_stage(), gbc::msg::STAGE_SEGMENT);
 }
 
 TEST(ServiceStatus, RoundTrips) {
-  gbc::ServiceStatus in = gbc_test::make_service_status();
-  const gbc::ServiceStatus out = round_trip<gbc::ServiceStatusPubSubType>(in);
+  gbc::msg::ServiceStatus in = gbc_test::make_service_status();
+  const gbc::msg::ServiceStatus out = round_trip<gbc::msg::ServiceStatusPubSubType>(in);
   EXPECT_TRUE(out == in);
   EXPECT_EQ(out.instance(), "fitter-3@hostB");
-  EXPECT_EQ(out.stage(), gbc::STAGE_FIT);
+  EXPECT_EQ(out.stage(), gbc::msg::STAGE_FIT);
   EXPECT_EQ(out.processed(), 9876u);
 }
 
 // request_id is every pipeline topic's key; the instance handle depends on it alone.
 TEST(Keys, RequestIdIsTheInstance) {
-  gbc::GraspResultPubSubType type;
+  gbc::msg::GraspResultPubSubType type;
   ASSERT_TRUE(type.m_isGetKeyDefined);
-  gbc::GraspResult a = gbc_test::make_grasp_result();
-  gbc::GraspResult b;  // same id, different everything else
+  gbc::msg::GraspResult a = gbc_test::make_grasp_result();
+  gbc::msg::GraspResult b;  // same id, different everything else
   b.request_id(a.request_id());
-  b.status(gbc::STATUS_TIMEOUT);
-  gbc::GraspResult c = a;
+  b.status(gbc::msg::STATUS_TIMEOUT);
+  gbc::msg::GraspResult c = a;
   c.request_id("another-request");
   InstanceHandle_t ha, hb, hc;
   ASSERT_TRUE(type.getKey(&a, &ha));
@@ -200,16 +200,16 @@ TEST(Keys, RequestIdIsTheInstance) {
   EXPECT_EQ(ha, hb);
   EXPECT_NE(ha, hc);
 
-  gbc::MeshRequestPubSubType mesh_type;
-  gbc::SegmentedMeshPubSubType seg_type;
-  gbc::PartModelsPubSubType parts_type;
-  gbc::HandleChoicePubSubType handle_type;
+  gbc::msg::MeshRequestPubSubType mesh_type;
+  gbc::msg::SegmentedMeshPubSubType seg_type;
+  gbc::msg::PartModelsPubSubType parts_type;
+  gbc::msg::HandleChoicePubSubType handle_type;
   EXPECT_TRUE(mesh_type.m_isGetKeyDefined);
   EXPECT_TRUE(seg_type.m_isGetKeyDefined);
   EXPECT_TRUE(parts_type.m_isGetKeyDefined);
   EXPECT_TRUE(handle_type.m_isGetKeyDefined);
   // Same request id -> same instance handle on every topic (the planner's join key).
-  gbc::MeshRequest m;
+  gbc::msg::MeshRequest m;
   m.request_id(a.request_id());
   InstanceHandle_t hm;
   ASSERT_TRUE(mesh_type.getKey(&m, &hm));
@@ -217,13 +217,13 @@ TEST(Keys, RequestIdIsTheInstance) {
 }
 
 TEST(Keys, ServiceStatusIsKeyedOnInstance) {
-  gbc::ServiceStatusPubSubType type;
+  gbc::msg::ServiceStatusPubSubType type;
   ASSERT_TRUE(type.m_isGetKeyDefined);
-  gbc::ServiceStatus a = gbc_test::make_service_status();
-  gbc::ServiceStatus b = a;
+  gbc::msg::ServiceStatus a = gbc_test::make_service_status();
+  gbc::msg::ServiceStatus b = a;
   b.sequence_number(a.sequence_number() + 1);
   b.in_flight(0);
-  gbc::ServiceStatus c = a;
+  gbc::msg::ServiceStatus c = a;
   c.instance("fitter-4@hostB");
   InstanceHandle_t ha, hb, hc;
   ASSERT_TRUE(type.getKey(&a, &ha));
@@ -237,32 +237,32 @@ TEST(Keys, ServiceStatusIsKeyedOnInstance) {
 // so computing the key can never overflow the key buffer (it would throw with an unbounded
 // string longer than 255 characters).
 TEST(Keys, OverlongRequestIdIsTruncatedNotFatal) {
-  gbc::MeshRequestPubSubType type;
-  gbc::MeshRequest m;
+  gbc::msg::MeshRequestPubSubType type;
+  gbc::msg::MeshRequest m;
   m.request_id(std::string(1000, 'x'));
   EXPECT_EQ(m.request_id().size(), 64u);
   InstanceHandle_t h;
   EXPECT_NO_THROW(EXPECT_TRUE(type.getKey(&m, &h)));
-  const gbc::MeshRequest out = round_trip<gbc::MeshRequestPubSubType>(m);
+  const gbc::msg::MeshRequest out = round_trip<gbc::msg::MeshRequestPubSubType>(m);
   EXPECT_EQ(out.request_id(), std::string(64, 'x'));
 }
 
 // Bytes from the network must never crash a reader: a truncated payload and a sequence length
 // that the payload cannot hold both make deserialize() return false.
 TEST(Deserialize, RefusesTruncatedAndInconsistentPayloads) {
-  gbc::GraspResultPubSubType type;
-  gbc::GraspResult in = gbc_test::make_grasp_result();
+  gbc::msg::GraspResultPubSubType type;
+  gbc::msg::GraspResult in = gbc_test::make_grasp_result();
   SerializedPayload_t payload;
   ASSERT_TRUE(serialize_sample(type, in, payload));
   const uint32_t full = payload.length;
   for (uint32_t len : {0u, 4u, 8u, full / 3, full / 2, full - 1}) {
     payload.length = len;
-    gbc::GraspResult out;
+    gbc::msg::GraspResult out;
     EXPECT_FALSE(type.deserialize(&payload, &out)) << "length " << len << " of " << full;
   }
 
-  gbc::MeshRequestPubSubType mesh_type;
-  gbc::MeshRequest small = gbc_test::make_mesh_request(8, 6);
+  gbc::msg::MeshRequestPubSubType mesh_type;
+  gbc::msg::MeshRequest small = gbc_test::make_mesh_request(8, 6);
   SerializedPayload_t mesh_payload;
   ASSERT_TRUE(serialize_sample(mesh_type, small, mesh_payload));
   // Find the vertices' length field (144 floats) and claim 2^31 elements instead.
@@ -276,6 +276,6 @@ TEST(Deserialize, RefusesTruncatedAndInconsistentPayloads) {
   ASSERT_NE(found, nullptr);
   const uint32_t huge = 0x80000000u;
   std::memcpy(found, &huge, 4);
-  gbc::MeshRequest out;
+  gbc::msg::MeshRequest out;
   EXPECT_FALSE(mesh_type.deserialize(&mesh_payload, &out));
 }

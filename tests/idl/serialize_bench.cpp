@@ -64,15 +64,12 @@ Row measure(const std::string& name, T& sample, int runs) {
   return r;
 }
 
-gbc_bench::StructMesh to_struct_mesh(const gbc::MeshRequest& m) {
+gbc_bench::StructMesh to_struct_mesh(const gbc::msg::MeshRequest& m) {
   gbc_bench::StructMesh s;
   s.request_id(m.request_id().to_string());
-  std::vector<gbc_bench::Vertex> v(m.vertices().size() / 3), n(m.normals().size() / 3);
+  std::vector<gbc_bench::Vertex> v(m.vertices().size() / 3);
   for (size_t i = 0; i < v.size(); ++i) {
     v[i].x(m.vertices()[3 * i]); v[i].y(m.vertices()[3 * i + 1]); v[i].z(m.vertices()[3 * i + 2]);
-  }
-  for (size_t i = 0; i < n.size(); ++i) {
-    n[i].x(m.normals()[3 * i]); n[i].y(m.normals()[3 * i + 1]); n[i].z(m.normals()[3 * i + 2]);
   }
   std::vector<gbc_bench::Triangle> t(m.triangles().size() / 3);
   for (size_t i = 0; i < t.size(); ++i) {
@@ -80,7 +77,6 @@ gbc_bench::StructMesh to_struct_mesh(const gbc::MeshRequest& m) {
   }
   s.vertices(std::move(v));
   s.triangles(std::move(t));
-  s.normals(std::move(n));
   return s;
 }
 
@@ -90,16 +86,16 @@ double mb_per_s(uint32_t bytes, double ms) { return ms > 0 ? bytes / 1e6 / (ms /
 
 int main(int argc, char** argv) {
   const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 15;
-  gbc::MeshRequest flat = gbc_test::make_mesh_request();  // 200k vertices, 400k triangles, normals
+  gbc::msg::MeshRequest flat = gbc_test::make_mesh_request();  // 200k vertices, 400k triangles
   gbc_bench::StructMesh structs = to_struct_mesh(flat);
-  gbc::SegmentedMesh seg = gbc_test::make_segmented_mesh(500, 400);
+  gbc::msg::SegmentedMesh seg = gbc_test::make_segmented_mesh(500, 400);
 
   std::vector<Row> rows;
-  rows.push_back(measure<gbc::MeshRequestPubSubType>("MeshRequest (flat sequences)", flat, runs));
+  rows.push_back(measure<gbc::msg::MeshRequestPubSubType>("MeshRequest (flat sequences)", flat, runs));
   rows.push_back(measure<gbc_bench::StructMeshPubSubType>("same mesh, sequence<struct>", structs, runs));
-  rows.push_back(measure<gbc::SegmentedMeshPubSubType>("SegmentedMesh (flat + labels)", seg, runs));
+  rows.push_back(measure<gbc::msg::SegmentedMeshPubSubType>("SegmentedMesh (flat + labels)", seg, runs));
 
-  std::printf("200,000 vertices, 400,000 triangles, per-vertex normals; median of %d runs\n\n", runs);
+  std::printf("200,000 vertices, 400,000 triangles; median of %d runs\n\n", runs);
   std::printf("%-30s %10s %8s %9s %8s %9s %8s %9s %8s\n", "type", "bytes", "size ms", "ser ms", "ser MB/s",
               "de ms", "de MB/s", "de-re ms", "de-re MB/s");
   for (const Row& r : rows) {

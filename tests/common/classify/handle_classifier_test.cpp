@@ -124,16 +124,18 @@ int held_out_right(const std::string& name) {
 // Thesis 5.1.2: multi-part objects of the training categories, never trained on, get the right
 // handle every time (20 random variants each). Ground-truth superquadrics, see the top.
 TEST(HandleClassifier, HeldOutMultiPartObjects) {
-  for (const std::string name : {"brandy_glass_with_stem", "tapered_mug"}) {
+  for (const std::string name : {"brandy_glass_with_stem", "tapered_mug", "knife_with_bolster"}) {
     EXPECT_EQ(held_out_right(name), 20) << name;
   }
 }
 
-// Not yet: with the issue's twelve archetypes no training pair has a slim part beating a round
-// bowl (wine glass, flute: the bowl wins), nor a small bent part losing (the claw wins), and
-// the bolster sometimes beats the handle (17 / 20). Open item of issue 5.
+// Not yet (ground-truth model, seed 1): wine glass 11 / 20, champagne flute 1 / 20 (the maraca
+// archetype teaches a thin handle to beat a round head, but a flute's tall narrow bowl on a stem
+// 0.6 times its height still reads as a screwdriver's handle on a short shaft), claw hammer
+// 0 / 20 (the cane's crook teaches that a small bent part at the end of a long shaft is
+// grasped; a curved knife blade does not outweigh it). Open item of issue 5.
 TEST(HandleClassifier, DISABLED_HeldOutMultiPartObjectsOpenCases) {
-  for (const std::string name : {"wine_glass", "champagne_flute", "knife_with_bolster", "claw_hammer"}) {
+  for (const std::string name : {"wine_glass", "champagne_flute", "claw_hammer"}) {
     EXPECT_EQ(held_out_right(name), 20) << name;
   }
 }

@@ -1,0 +1,123 @@
+#include "pipeline/plan_on_handle.h"
+
+#include <chrono>
+#include <stdexcept>
+#include <utility>
+
+#include "grasp/grasp_candidates.h"
+#include "mesh/mass_properties.h"
+
+namespace gbc {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+void report(const HandlePlanOptions& options, const std::string& stage, const std::string& detail) {
+  if (options.progress) options.progress(stage, detail);
+}
+
+}  // namespace
+
+void check_plan_inputs(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const Eigen::Ref<const Eigen::MatrixXi>& faces,
+                       const Eigen::Ref<const Eigen::MatrixXd>& normals, const HandlePlanOptions& options) {
+  check_grasp_planner_options(options.planner);
+  if (options.hand) check_hand_model(*options.hand);
+  if (vertices.cols() != 3) throw std::invalid_argument("plan_object: vertices must be #V x 3");
+  if (faces.cols() != 3) throw std::invalid_argument("plan_object: faces must be #F x 3");
+  if (normals.rows() != vertices.rows() || normals.cols() != 3) {
+    throw std::invalid_argument("plan_object: normals must be #V x 3 (" + std::to_string(vertices.rows()) +
+                                " x 3), got " + std::to_string(normals.rows()) + " x " +
+                                std::to_string(normals.cols()));
+  }
+}
+
+HandlePlan plan_on_handle(const Eigen::Ref<const Eigen::MatrixXd>& vertices,
+                          const Eigen::Ref<const Eigen::MatrixXi>& faces,
+                          const Eigen::Ref<const Eigen::MatrixXd>& normals, int handle,
+                          const std::vector<int>& handle_vertices, const Superquadric& handle_model,
+                          const HandlePlanOptions& options) {
+  check_plan_inputs(vertices, faces, normals, options);
+  HandlePlan out;
+  auto t = Clock::now();
+  out.center_of_mass = compute_mass_properties(vertices, faces).centroid;
+  out.mass_properties_ms = ms_since(t);
+
+  GraspPlannerOptions planner = options.planner;
+  planner.part = handle;
+
+  // Candidates: the handle's vertices with a usable outward normal.
+  if (handle >= 0) {
+    for (int v : handle_vertices) {
+      if (v < 0 || v >= vertices.rows()) {
+        throw std::invalid_argument("plan_on_handle: handle vertex " + std::to_string(v) + " is outside [0, " +
+                                    std::to_string(vertices.rows()) + ")");
+      }
+      const Eigen::Vector3d n = normals.row(v).transpose();
+      if (n.allFinite() && n.norm() > 1e-12 && vertices.row(v).allFinite()) out.candidate_vertices.push_back(v);
+    }
+    out.handle_axis.point = handle_model.translation();
+    out.handle_axis.direction = handle_model.rotation().col(2);
+  }
+  const int c = static_cast<int>(out.candidate_vertices.size());
+  report(options, "planning",
+         std::to_string(c) + " candidate(s) on the handle, " + std::to_string(planner.fingers) + " fingers" +
+             (options.hand ? ", hand '" + options.hand->name + "'" : std::string()));
+  t = Clock::now();
+  out.used_hand = options.hand.has_value();
+  const int fingers = options.hand ? static_cast<int>(options.hand->fingers.size()) : planner.fingers;
+  if (handle < 0) {
+    out.grasp.reason = NoGraspReason::kTooFewCandidates;
+    out.grasp.why = "the mesh has no part to grasp";
+  } else if (c < fingers) {
+    out.grasp.reason = NoGraspReason::kTooFewCandidates;
+    out.grasp.why = "the handle (part " + std::to_string(handle) + ") has " + std::to_string(c) +
+                    " candidate point(s), fewer than the " + std::to_string(fingers) + " fingers";
+  } else {
+    Eigen::MatrixXd positions(c, 3), candidate_normals(c, 3);
+    for (int i = 0; i < c; ++i) {
+      positions.row(i) = vertices.row(out.candidate_vertices[static_cast<size_t>(i)]);
+      candidate_normals.row(i) = normals.row(out.candidate_vertices[static_cast<size_t>(i)]);
+    }
+    const GraspCandidates candidates(positions, candidate_normals, out.center_of_mass, planner.wrenches, handle);
+    if (options.hand) {
+      HandGraspOptions hand_options;
+      hand_options.planner = planner;
+      hand_options.approach_directions = options.approach_directions;
+      hand_options.min_reachable = options.min_reachable;
+      HandGraspResult h = plan_hand_grasp(candidates, *options.hand, out.handle_axis, hand_options);
+      out.grasp = std::move(h.grasp);
+      out.grasp.status = h.status;
+      out.grasp.reason = h.reason;
+      out.grasp.why = h.why;
+      out.palm = std::move(h.palm);
+      out.placements_tried = h.placements_tried;
+      out.placements_planned = h.placements_planned;
+    } else {
+      out.grasp = plan_grasp(candidates, planner);
+    }
+    for (int row : out.grasp.candidate_indices) {
+      out.contact_vertices.push_back(row >= 0 && row < c ? out.candidate_vertices[static_cast<size_t>(row)] : -1);
+    }
+  }
+  out.planning_ms = ms_since(t);
+
+  if (out.grasp.status == GraspStatus::kForceClosure) {
+    report(options, "verification", "certificate of " + std::to_string(out.grasp.contacts.size()) + " contacts");
+    t = Clock::now();
+    if (out.grasp.has_certificate) {
+      out.check = verify_certificate(out.grasp.contacts, out.center_of_mass, planner.wrenches, out.grasp.certificate,
+                                     options.check);
+    } else {
+      out.check.reason = "the grasp carries no certificate (classic test)";
+    }
+    out.verification_ms = ms_since(t);
+  } else {
+    out.check.reason = "no grasp";
+  }
+  return out;
+}
+
+}  // namespace gbc

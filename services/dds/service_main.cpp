@@ -1,0 +1,92 @@
+#include "dds/service_main.h"
+
+#include <ctime>
+#include <iostream>
+#include <stdexcept>
+
+#include "command_line.h"
+
+namespace gbc::dds {
+
+namespace {
+
+int positive(const cli::CommandLine& cmd, const std::string& name, long long min_value) {
+  const long long v = cmd.integer_option(name);
+  if (v < min_value || v > 1'000'000'000LL) {
+    throw cli::UsageError(name + " must be in [" + std::to_string(min_value) + ", 1e9], got " + cmd.option(name));
+  }
+  return static_cast<int>(v);
+}
+
+}  // namespace
+
+std::optional<ServiceSetup> parse_service_command_line(const std::string& program, const std::string& summary,
+                                                       gbc::msg::PipelineStage stage, int argc, char** argv) {
+  const StageRuntimeOptions defaults;
+  cli::CommandLine cmd(program + " [--domain N] [--instance NAME] [--config FILE.yaml] [--qos FILE.xml] [options]",
+                       summary +
+                           "\n\nDDS transports and the participant lease come from FASTRTPS_DEFAULT_PROFILES_FILE "
+                           "(deploy/dds/local.xml on one host); endpoint QoS from --qos. SIGINT or SIGTERM stops "
+                           "the service after the request in hand; exit status 0 then, 1 on a fatal error, 2 on "
+                           "a usage error.");
+  cmd.add_option("--domain", "N", "DDS domain id (0..232; keep <= 100)", "0");
+  cmd.add_option("--instance", "NAME", "unique instance name (default <stage>-<pid>@<host>)");
+  cmd.add_option("--config", "FILE.yaml", "library options (common/config/gbc_defaults.yaml lists every key)");
+  cmd.add_option("--qos", "FILE.xml", "endpoint QoS profiles", GBC_DEFAULT_QOS_FILE);
+  cmd.add_option("--heartbeat-ms", "T", "ServiceStatus period", std::to_string(defaults.heartbeat_period_ms));
+  cmd.add_option("--stale-ms", "T", "a silent peer is dead after this; its requests move to the survivors",
+                 std::to_string(defaults.stale_after_ms));
+  cmd.add_option("--warmup-ms", "T", "listen for peers this long before taking work", std::to_string(defaults.warmup_ms));
+  cmd.add_option("--timeout-ms", "T", "timeout of requests that set none", std::to_string(defaults.default_timeout_ms));
+  cmd.add_option("--max-pending", "N", "requests held at most", std::to_string(defaults.max_pending));
+  cmd.add_flag("--print-config", "print the effective library options as YAML and exit");
+  std::vector<std::string> args(argv + 1, argv + argc);
+  cmd.parse(args);
+  if (cmd.help_requested()) {
+    std::cout << cmd.help();
+    return std::nullopt;
+  }
+  ServiceSetup setup;
+  setup.runtime.stage = stage;
+  setup.runtime.participant.domain = positive(cmd, "--domain", 0);
+  if (setup.runtime.participant.domain > 232) throw cli::UsageError("--domain must be in [0, 232], got " + cmd.option("--domain"));
+  if (cmd.has_option("--instance")) setup.runtime.instance = cmd.option("--instance");
+  setup.runtime.participant.qos_file = cmd.option("--qos");
+  setup.runtime.heartbeat_period_ms = positive(cmd, "--heartbeat-ms", 10);
+  setup.runtime.stale_after_ms = positive(cmd, "--stale-ms", 20);
+  setup.runtime.warmup_ms = positive(cmd, "--warmup-ms", 0);
+  setup.runtime.default_timeout_ms = positive(cmd, "--timeout-ms", 1);
+  setup.runtime.max_pending = static_cast<std::size_t>(positive(cmd, "--max-pending", 1));
+  if (setup.runtime.stale_after_ms <= setup.runtime.heartbeat_period_ms) {
+    throw cli::UsageError("--stale-ms (" + cmd.option("--stale-ms") + ") must exceed --heartbeat-ms (" +
+                          cmd.option("--heartbeat-ms") + ")");
+  }
+  if (cmd.has_option("--config")) setup.config = load_stage_config(cmd.option("--config"));
+  if (cmd.flag("--print-config")) {
+    std::cout << describe(setup.config);
+    return std::nullopt;
+  }
+  return setup;
+}
+
+int service_main(const std::string& program, const std::function<void()>& body) {
+  try {
+    body();
+    return 0;
+  } catch (const cli::UsageError& e) {
+    std::cerr << program << ": " << e.what() << "\n(see " << program << " --help)\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << program << ": fatal: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+void log_line(const std::string& instance, const std::string& text) {
+  const std::time_t now = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  std::cerr << stamp << " " << instance << ": " << text << std::endl;
+}
+
+}  // namespace gbc::dds

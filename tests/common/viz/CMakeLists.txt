@@ -1,0 +1,1 @@
+gbc_add_test(render_grasp_test SOURCES render_grasp_test.cpp)
