@@ -16,6 +16,7 @@ add_library(gbc_services STATIC
   dds/rendezvous.cpp
   dds/stage_runtime.cpp
   dds/service_main.cpp
+  dds/stop_signal.cpp
   dds/mesh_request_convert.cpp
   dds/segmented_mesh_convert.cpp
   dds/part_models_convert.cpp

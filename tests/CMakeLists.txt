@@ -10,6 +10,7 @@ include(GoogleTest)
 #   62  tests/services/pipeline/pipeline_scale_out_test
 #   63  tests/services/pipeline/pipeline_late_start_test
 #   64  tests/services/pipeline/pipeline_replay_test
+#   90, 91  tests/services/bench/bench_services (a bench, not a ctest; its default and soak domains)
 set(GBC_TEST_DDS_PROFILES "${CMAKE_CURRENT_SOURCE_DIR}/dds/loopback_profiles.xml")
 
 # gbc_add_test(NAME SOURCES... [LIBS ...] [DDS_DOMAIN N]): one GoogleTest executable registered

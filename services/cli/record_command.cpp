@@ -5,7 +5,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <set>
@@ -13,6 +12,7 @@
 #include <thread>
 
 #include "command_line.h"
+#include "dds/stop_signal.h"
 #include "dds/participant.h"
 #include "dds/recording.h"
 #include "exit_status.h"
@@ -23,17 +23,6 @@ namespace gbc::cli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::atomic<bool> g_stop{false};
-void on_signal(int) { g_stop = true; }
-
-void install_signal_handlers() {
-  struct sigaction action {};
-  action.sa_handler = on_signal;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-}
 
 }  // namespace
 
@@ -122,7 +111,7 @@ int run_record(const std::vector<std::string>& args) {
     return kExitInternalError;
   }
 
-  install_signal_handlers();
+  dds::install_stop_signals();
   dds::Recorder recorder(*participant, *file, topics);
   std::cerr << "gbc record: recording";
   for (dds::Topic t : topics) std::cerr << " " << dds::topic_name(t);
@@ -130,7 +119,7 @@ int run_record(const std::vector<std::string>& args) {
             << (duration_s > 0 ? " for " + cmd.option("--duration") + " s" : " until SIGINT") << "\n";
   const auto start = Clock::now();
   const auto until = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(duration_s));
-  while (!g_stop && (duration_s <= 0 || Clock::now() < until)) {
+  while (!dds::stop_signalled() && (duration_s <= 0 || Clock::now() < until)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   recorder.stop();

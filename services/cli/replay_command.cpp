@@ -4,11 +4,11 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 
 #include "command_line.h"
+#include "dds/stop_signal.h"
 #include "dds/participant.h"
 #include "dds/recording.h"
 #include "exit_status.h"
@@ -20,17 +20,6 @@ std::vector<dds::Topic> parse_topic_list(const std::string& text, const std::vec
 int parse_domain(const CommandLine& cmd);                                                                 // record_command.cpp
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-void on_signal(int) { g_stop = true; }
-
-void install_signal_handlers() {
-  struct sigaction action {};
-  action.sa_handler = on_signal;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-}
 
 double seconds_option(const CommandLine& cmd, const std::string& name, double max) {
   const double s = cmd.number_option(name);
@@ -80,7 +69,7 @@ int run_replay(const std::vector<std::string>& args) {
   options.topics = parse_topic_list(cmd.option("--topics"), {});
   options.wait_for_readers = millis(seconds_option(cmd, "--wait-for-readers", 3600));
   options.ack_timeout = millis(seconds_option(cmd, "--ack-timeout", 3600));
-  options.stop_requested = [] { return g_stop.load(); };
+  options.stop_requested = [] { return dds::stop_signalled(); };
   options.log = [](const std::string& text) { std::cerr << "gbc replay: " << text << "\n"; };
   const int domain = parse_domain(cmd);
 
@@ -108,7 +97,7 @@ int run_replay(const std::vector<std::string>& args) {
     return kExitInternalError;
   }
 
-  install_signal_handlers();
+  dds::install_stop_signals();
   const auto start = std::chrono::steady_clock::now();
   const dds::ReplayReport report = dds::replay(*participant, *recording, options);
   const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -13,7 +13,6 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
-#include <csignal>
 #include <cstdio>
 #include <deque>
 #include <iostream>
@@ -23,6 +22,7 @@
 #include <string>
 
 #include "command_line.h"
+#include "dds/stop_signal.h"
 #include "dds/grasp_result_convert.h"
 #include "dds/participant.h"
 #include "dds/stage_runtime.h"
@@ -166,17 +166,6 @@ CertificateVerdict library_check(const gbc::msg::GraspResult& result) {
   return v;
 }
 
-std::atomic<bool> g_stop{false};
-void on_signal(int) { g_stop = true; }
-
-void install_signal_handlers() {
-  struct sigaction action {};
-  action.sa_handler = on_signal;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-}
-
 std::string vtext(const std::array<double, 3>& v, const char* format) {
   std::string out = "(";
   for (int k = 0; k < 3; ++k) {
@@ -280,7 +269,7 @@ int run_watch(const std::vector<std::string>& args) {
     return kExitInternalError;
   }
 
-  install_signal_handlers();
+  dds::install_stop_signals();
   participant->create_reader(dds::Topic::kGraspResult, &listener);
   std::cerr << "gbc watch: waiting for gbc/GraspResult on domain " << domain << "\n";
 
@@ -300,7 +289,7 @@ int run_watch(const std::vector<std::string>& args) {
       }
     }
     if (!result) {
-      if (g_stop) break;
+      if (dds::stop_signalled()) break;
       if (timeout_s > 0 && Clock::now() >= until) {
         timed_out = true;
         break;

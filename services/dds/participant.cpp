@@ -25,18 +25,6 @@ namespace fdds = eprosima::fastdds::dds;
 
 namespace {
 
-fdds::TypeSupport make_type(Topic topic) {
-  switch (topic) {
-    case Topic::kMeshRequest: return fdds::TypeSupport(new gbc::msg::MeshRequestPubSubType());
-    case Topic::kSegmentedMesh: return fdds::TypeSupport(new gbc::msg::SegmentedMeshPubSubType());
-    case Topic::kPartModels: return fdds::TypeSupport(new gbc::msg::PartModelsPubSubType());
-    case Topic::kHandleChoice: return fdds::TypeSupport(new gbc::msg::HandleChoicePubSubType());
-    case Topic::kGraspResult: return fdds::TypeSupport(new gbc::msg::GraspResultPubSubType());
-    case Topic::kServiceStatus: return fdds::TypeSupport(new gbc::msg::ServiceStatusPubSubType());
-  }
-  throw std::logic_error("make_type: unknown topic");
-}
-
 // Fast DDS keeps profiles process-wide: load each file once.
 bool load_qos_file(const std::string& path) {
   static std::mutex mutex;
@@ -66,6 +54,18 @@ bool has_reader_profile(const std::string& name) {
 }
 
 }  // namespace
+
+fdds::TypeSupport topic_type_support(Topic topic) {
+  switch (topic) {
+    case Topic::kMeshRequest: return fdds::TypeSupport(new gbc::msg::MeshRequestPubSubType());
+    case Topic::kSegmentedMesh: return fdds::TypeSupport(new gbc::msg::SegmentedMeshPubSubType());
+    case Topic::kPartModels: return fdds::TypeSupport(new gbc::msg::PartModelsPubSubType());
+    case Topic::kHandleChoice: return fdds::TypeSupport(new gbc::msg::HandleChoicePubSubType());
+    case Topic::kGraspResult: return fdds::TypeSupport(new gbc::msg::GraspResultPubSubType());
+    case Topic::kServiceStatus: return fdds::TypeSupport(new gbc::msg::ServiceStatusPubSubType());
+  }
+  throw std::logic_error("topic_type_support: unknown topic");
+}
 
 Participant::Participant(const ParticipantOptions& options) : domain_(options.domain) {
   if (options.domain < 0 || options.domain > 232) {
@@ -100,7 +100,7 @@ Participant::~Participant() {
 fdds::TypeSupport Participant::type_support(Topic t) {
   auto it = types_.find(t);
   if (it != types_.end()) return it->second;
-  fdds::TypeSupport type = make_type(t);
+  fdds::TypeSupport type = topic_type_support(t);
   // No TypeObject / TypeInformation in discovery: Fast DDS 2.9 crashes while building a dynamic
   // type from a peer's TypeObject that holds a sequence of bounded strings
   // (ServiceStatus.working_on; TypeNamesGenerator::get_sequence_type_name), and peers of another

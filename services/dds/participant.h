@@ -15,6 +15,10 @@
 
 namespace gbc::dds {
 
+/// A new type support of a gbc topic's type (gbc::msg::<Type>PubSubType), usable without a
+/// participant (serializing a sample offline, gbc record).
+eprosima::fastdds::dds::TypeSupport topic_type_support(Topic topic);
+
 /// How a gbc process joins DDS.
 struct ParticipantOptions {
   int domain = 0;           ///< DDS domain id, [0, 232]; keep <= 100 (DESIGN.md)

@@ -266,18 +266,6 @@ std::vector<RecordedMessage> RecordingReader::messages(const std::vector<std::in
 // ---------------------------------------------------------------------------------------------
 // Serialization
 
-fdds::TypeSupport topic_type_support(Topic topic) {
-  switch (topic) {
-    case Topic::kMeshRequest: return fdds::TypeSupport(new gbc::msg::MeshRequestPubSubType());
-    case Topic::kSegmentedMesh: return fdds::TypeSupport(new gbc::msg::SegmentedMeshPubSubType());
-    case Topic::kPartModels: return fdds::TypeSupport(new gbc::msg::PartModelsPubSubType());
-    case Topic::kHandleChoice: return fdds::TypeSupport(new gbc::msg::HandleChoicePubSubType());
-    case Topic::kGraspResult: return fdds::TypeSupport(new gbc::msg::GraspResultPubSubType());
-    case Topic::kServiceStatus: return fdds::TypeSupport(new gbc::msg::ServiceStatusPubSubType());
-  }
-  throw std::logic_error("topic_type_support: unknown topic");
-}
-
 std::vector<std::uint8_t> serialize_sample(fdds::TypeSupport type, void* sample) {
   const std::uint32_t size = type.get_serialized_size_provider(sample)();
   eprosima::fastrtps::rtps::SerializedPayload_t payload(size);  // zero-filled: padding bytes are 0

@@ -136,9 +136,6 @@ class RecordingReader {
   std::vector<RecordedTopic> topics_;
 };
 
-/// The type support of a gbc topic's type, without a participant (for serializing offline).
-eprosima::fastdds::dds::TypeSupport topic_type_support(Topic topic);
-
 /// A sample's serialized payload (encapsulation header + CDR), as written on the wire.
 /// @param sample points to the type's C++ sample (e.g. gbc::msg::GraspResult).
 /// @throws std::runtime_error when the type support fails to serialize it.

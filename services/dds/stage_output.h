@@ -1,6 +1,7 @@
 #pragma once
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
 
 #include <chrono>
 #include <cstdint>
@@ -37,8 +38,16 @@ void publish_stage_output(StageRuntimeBase& rt, eprosima::fastdds::dds::DataWrit
   r.started_ns(start.wall_ns);
   r.elapsed_ms(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start.steady).count());
   out.trace(trace);
-  writer->write(&out);
   const std::string id = out.request_id().to_string();
+  // DataWriter::write(void*) returns bool in Fast DDS 2.9. A refusal (resource limits) would lose
+  // the request downstream: say so loudly and count it as failed.
+  if (!writer->write(&out)) {
+    const std::string error = id + ": the " + writer->get_topic()->get_name() +
+                              " writer refused the sample (resource limits full?); the request is lost";
+    rt.count_outcome(false, error);
+    log_line(rt.instance(), error);
+    return;
+  }
   rt.track_written(
       id, rt.steady_deadline(deadline_ns),
       [writer, id] {

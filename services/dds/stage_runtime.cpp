@@ -1,8 +1,9 @@
 #include "dds/stage_runtime.h"
 
+#include "dds/stop_signal.h"
+
 #include <unistd.h>
 
-#include <csignal>
 #include <iostream>
 #include <stdexcept>
 
@@ -11,18 +12,6 @@ namespace gbc::dds {
 namespace fdds = eprosima::fastdds::dds;
 
 namespace {
-
-std::atomic<bool> g_signalled{false};
-
-void on_signal(int) { g_signalled = true; }
-
-void install_signal_handlers() {
-  struct sigaction action {};
-  action.sa_handler = on_signal;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-}
 
 const char* stage_word(gbc::msg::PipelineStage stage) {
   switch (stage) {
@@ -61,7 +50,7 @@ StageRuntimeBase::StageRuntimeBase(const StageRuntimeOptions& options)
                              " ms must be >= 10 and below the stale time " + std::to_string(options_.stale_after_ms) +
                              " ms");
   }
-  if (options_.handle_signals) install_signal_handlers();
+  if (options_.handle_signals) install_stop_signals();
   ParticipantOptions p = options_.participant;
   p.name = instance_;
   participant_ = std::make_unique<Participant>(p);
@@ -152,14 +141,18 @@ void StageRuntimeBase::count_outcome(bool ok, const std::string& error) {
 
 void StageRuntimeBase::track_written(const std::string& id, Clock::time_point deadline,
                                      std::function<void()> unregister, bool on_result) {
+  // A result is kept for a fixed grace after its write (long enough for reliable delivery to
+  // every live reader), not until the request's deadline: with long timeouts and a high rate the
+  // writer's instance limit would otherwise fill and refuse results.
+  const auto grace = std::chrono::milliseconds(options_.stale_after_ms) * 3;
+  const Clock::time_point expiry = on_result ? deadline + grace : Clock::now() + grace;
   std::lock_guard<std::mutex> lock(mutex_);
-  written_.emplace(id, Written{deadline + std::chrono::milliseconds(options_.stale_after_ms) * 3, std::move(unregister),
-                               on_result});
+  written_.emplace(id, Written{expiry, std::move(unregister), on_result});
 }
 
 void StageRuntimeBase::request_stop() { stop_ = true; }
 
-bool StageRuntimeBase::stop_requested() const { return stop_ || g_signalled; }
+bool StageRuntimeBase::stop_requested() const { return stop_ || stop_signalled(); }
 
 void StageRuntimeBase::publish_heartbeat() {
   gbc::msg::ServiceStatus s;

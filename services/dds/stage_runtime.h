@@ -102,10 +102,11 @@ class StageRuntimeBase {
   void count_outcome(bool ok, const std::string& error);
 
   /// Unregisters an output instance once the request's GraspResult is out (when `on_result`) or
-  /// its deadline plus a grace passed, so that TRANSIENT_LOCAL history only holds unfinished
-  /// requests and a writer's instances stay within its resource limits. The GraspResult writer
-  /// passes on_result = false: unregistering replaces the KEEP_LAST 1 sample, which a slow reader
-  /// may not have acknowledged yet.
+  /// its deadline plus a grace (3 x stale_after) passed, so that TRANSIENT_LOCAL history only
+  /// holds unfinished requests and a writer's instances stay within its resource limits. The
+  /// GraspResult writer passes on_result = false: its instance is unregistered the grace after
+  /// now (unregistering replaces the KEEP_LAST 1 sample, which a slow reader may not have
+  /// acknowledged in the first milliseconds).
   void track_written(const std::string& id, Clock::time_point deadline, std::function<void()> unregister,
                      bool on_result = true);
 

@@ -5,7 +5,6 @@
 #include "dds/segmented_mesh_convert.h"
 #include "mesh/vertex_normals.h"
 #include "pipeline/plan_on_handle.h"
-#include "segmentation/mesh_segmentation.h"
 
 namespace gbc::services {
 
@@ -65,15 +64,19 @@ void plan_request(const gbc::msg::SegmentedMesh& mesh, const gbc::msg::HandleCho
       return;
     }
     const Eigen::MatrixXd normals = compute_vertex_normals(m.vertices, m.faces);
-    const MeshSegmentation s = build_mesh_segmentation(m.vertices, m.faces, m.labels);
     const int handle = choice.handle_part_id();
-    if (handle >= s.num_parts() || static_cast<size_t>(handle) >= choice.parts().size()) {
+    if (handle >= m.parts || static_cast<size_t>(handle) >= choice.parts().size()) {
       throw std::invalid_argument("the handle choice names part " + std::to_string(handle) + " of " +
-                                  std::to_string(s.num_parts()));
+                                  std::to_string(m.parts));
+    }
+    // The handle's vertices in ascending order, as MeshPart::vertices lists them in process.
+    std::vector<int> handle_vertices;
+    for (Eigen::Index v = 0; v < m.labels.size(); ++v) {
+      if (m.labels(v) == handle) handle_vertices.push_back(static_cast<int>(v));
     }
     const Superquadric handle_model = dds::superquadric_from(choice.parts()[static_cast<size_t>(handle)].parameters());
-    const HandlePlan plan = plan_on_handle(m.vertices, m.faces, normals, handle,
-                                           s.parts[static_cast<size_t>(handle)].vertices, handle_model, options);
+    const HandlePlan plan =
+        plan_on_handle(m.vertices, m.faces, normals, handle, handle_vertices, handle_model, options);
     dds::GraspResultContext context;
     context.handle = handle;
     context.model_version = choice.model_version();

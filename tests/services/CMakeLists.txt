@@ -6,3 +6,4 @@ gbc_add_test(part_models_convert_test SOURCES dds/part_models_convert_test.cpp L
 gbc_add_test(endpoint_qos_test SOURCES dds/endpoint_qos_test.cpp LIBS gbc_services DDS_DOMAIN 40)
 gbc_add_test(services_convert_test SOURCES dds/services_convert_test.cpp LIBS gbc_services)
 add_subdirectory(pipeline)
+add_subdirectory(bench)
