@@ -23,6 +23,8 @@ packages=(
   # peers for benchmarks only (never on the product's path): CGAL's SDF segmentation,
   # GLPK's exact LP force-closure reference
   libcgal-dev libglpk-dev
+  # another vendor's DDS for the interop test (tests/interop): Eclipse Cyclone DDS C API and its idlc
+  cyclonedds-dev cyclonedds-tools
 )
 
 missing=()

@@ -10,6 +10,7 @@ include(GoogleTest)
 #   62  tests/services/pipeline/pipeline_scale_out_test
 #   63  tests/services/pipeline/pipeline_late_start_test
 #   64  tests/services/pipeline/pipeline_replay_test
+#   70  tests/interop/interop_cyclone_test
 #   90, 91  tests/services/bench/bench_services (a bench, not a ctest; its default and soak domains)
 set(GBC_TEST_DDS_PROFILES "${CMAKE_CURRENT_SOURCE_DIR}/dds/loopback_profiles.xml")
 
@@ -45,3 +46,4 @@ endfunction()
 add_subdirectory(common)
 add_subdirectory(idl)
 add_subdirectory(services)
+add_subdirectory(interop)
