@@ -12,6 +12,7 @@ add_executable(gbc
   eval_handle_command.cpp
   plan_command.cpp
   grasp_result_json.cpp
+  tool_participant.cpp
   submit_command.cpp
   status_command.cpp
   watch_command.cpp

@@ -281,15 +281,8 @@ int run_plan(const std::vector<std::string>& args) {
     trace.segment().elapsed_ms(r.timings_ms.segmentation);
     trace.fit().elapsed_ms(r.timings_ms.fitting);
     trace.classify().elapsed_ms(r.timings_ms.classification);
-    std::vector<gbc::msg::StepTiming> steps(3);
-    steps[0].name("mass_properties");
-    steps[0].elapsed_ms(r.timings_ms.mass_properties);
-    steps[1].name("planning");
-    steps[1].elapsed_ms(r.timings_ms.planning);
-    steps[2].name("verification");
-    steps[2].elapsed_ms(r.timings_ms.verification);
-    trace.plan().steps(steps);
-    trace.plan().elapsed_ms(r.timings_ms.mass_properties + r.timings_ms.planning + r.timings_ms.verification);
+    trace.plan().steps(dds::plan_step_timings(r));
+    trace.plan().elapsed_ms(r.mass_properties_ms + r.planning_ms + r.verification_ms);
     trace.total_ms(total_ms);
     result.trace(trace);
     GraspJsonContext json_context;

@@ -17,6 +17,7 @@
 #include "dds/recording.h"
 #include "exit_status.h"
 #include "subcommands.h"
+#include "tool_participant.h"
 
 namespace gbc::cli {
 
@@ -48,13 +49,6 @@ std::vector<dds::Topic> parse_topic_list(const std::string& text, const std::vec
   return topics;
 }
 
-/// --domain as an int in [0, 232]. @throws UsageError.
-int parse_domain(const CommandLine& cmd) {
-  const long long domain = cmd.integer_option("--domain");
-  if (domain < 0 || domain > 232) throw UsageError("--domain must be in [0, 232], got " + cmd.option("--domain"));
-  return static_cast<int>(domain);
-}
-
 int run_record(const std::vector<std::string>& args) {
   CommandLine cmd(
       "gbc record --out RUN.db3 [--topics T1,T2,...] [--domain N] [--duration S] [--qos FILE.xml] [--overwrite]",
@@ -74,9 +68,8 @@ int run_record(const std::vector<std::string>& args) {
   cmd.add_flag("--overwrite", "replace an existing --out file");
   cmd.add_option("--topics", "T1,T2,...",
                  "topics to record, full (gbc/MeshRequest) or short (MeshRequest) names; default: all six");
-  cmd.add_option("--domain", "N", "DDS domain id", "0");
+  add_participant_options(cmd);
   cmd.add_option("--duration", "S", "stop after S seconds (0: until SIGINT / SIGTERM)", "0");
-  cmd.add_option("--qos", "FILE.xml", "endpoint QoS profiles", GBC_DEFAULT_QOS_FILE);
   cmd.set_positional_count(0, 0);
   cmd.parse(args);
   if (cmd.help_requested()) {
@@ -86,7 +79,7 @@ int run_record(const std::vector<std::string>& args) {
   if (!cmd.has_option("--out") || cmd.option("--out").empty()) throw UsageError("--out RUN.db3 is required");
   const std::vector<dds::Topic> topics = parse_topic_list(
       cmd.option("--topics"), std::vector<dds::Topic>(dds::kAllTopics.begin(), dds::kAllTopics.end()));
-  const int domain = parse_domain(cmd);
+  const dds::ParticipantOptions po = participant_options(cmd, "record");
   const double duration_s = cmd.number_option("--duration");
   if (!(duration_s >= 0) || !std::isfinite(duration_s)) {
     throw UsageError("--duration must be >= 0 s, got " + cmd.option("--duration"));
@@ -99,10 +92,6 @@ int run_record(const std::vector<std::string>& args) {
     std::cerr << "gbc record: " << e.what() << "\n";
     return kExitOutputError;
   }
-  dds::ParticipantOptions po;
-  po.domain = domain;
-  po.name = "gbc-record-" + std::to_string(getpid());
-  po.qos_file = cmd.option("--qos");
   std::unique_ptr<dds::Participant> participant;
   try {
     participant = std::make_unique<dds::Participant>(po);
@@ -115,7 +104,7 @@ int run_record(const std::vector<std::string>& args) {
   dds::Recorder recorder(*participant, *file, topics);
   std::cerr << "gbc record: recording";
   for (dds::Topic t : topics) std::cerr << " " << dds::topic_name(t);
-  std::cerr << " on domain " << domain << " into " << cmd.option("--out")
+  std::cerr << " on domain " << po.domain << " into " << cmd.option("--out")
             << (duration_s > 0 ? " for " + cmd.option("--duration") + " s" : " until SIGINT") << "\n";
   const auto start = Clock::now();
   const auto until = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(duration_s));

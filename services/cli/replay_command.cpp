@@ -13,11 +13,11 @@
 #include "dds/recording.h"
 #include "exit_status.h"
 #include "subcommands.h"
+#include "tool_participant.h"
 
 namespace gbc::cli {
 
 std::vector<dds::Topic> parse_topic_list(const std::string& text, const std::vector<dds::Topic>& fallback);  // record_command.cpp
-int parse_domain(const CommandLine& cmd);                                                                 // record_command.cpp
 
 namespace {
 
@@ -53,10 +53,9 @@ int run_replay(const std::vector<std::string>& args) {
   cmd.add_option("--rate", "R", "play R times faster than recorded (0.5: half speed)", "1");
   cmd.add_flag("--as-fast-as-possible", "no gaps between samples");
   cmd.add_option("--topics", "T1,T2,...", "topics to replay (full or short names); default: all recorded but ServiceStatus");
-  cmd.add_option("--domain", "N", "DDS domain id", "0");
+  add_participant_options(cmd);
   cmd.add_option("--wait-for-readers", "S", "wait up to S seconds for every writer to match a reader", "5");
   cmd.add_option("--ack-timeout", "S", "wait up to S seconds for the acknowledgments after the last sample", "5");
-  cmd.add_option("--qos", "FILE.xml", "endpoint QoS profiles", GBC_DEFAULT_QOS_FILE);
   cmd.parse(args);
   if (cmd.help_requested()) {
     std::cout << cmd.help();
@@ -71,7 +70,7 @@ int run_replay(const std::vector<std::string>& args) {
   options.ack_timeout = millis(seconds_option(cmd, "--ack-timeout", 3600));
   options.stop_requested = [] { return dds::stop_signalled(); };
   options.log = [](const std::string& text) { std::cerr << "gbc replay: " << text << "\n"; };
-  const int domain = parse_domain(cmd);
+  const dds::ParticipantOptions po = participant_options(cmd, "replay");
 
   std::unique_ptr<dds::RecordingReader> recording;
   try {
@@ -85,10 +84,6 @@ int run_replay(const std::vector<std::string>& args) {
       std::cerr << "gbc replay: " << cmd.positional()[0] << " has no " << dds::topic_name(t) << "\n";
     }
   }
-  dds::ParticipantOptions po;
-  po.domain = domain;
-  po.name = "gbc-replay-" + std::to_string(getpid());
-  po.qos_file = cmd.option("--qos");
   std::unique_ptr<dds::Participant> participant;
   try {
     participant = std::make_unique<dds::Participant>(po);

@@ -20,6 +20,7 @@
 #include "exit_status.h"
 #include "gbc/ServiceStatus.h"
 #include "subcommands.h"
+#include "tool_participant.h"
 
 namespace gbc::cli {
 
@@ -63,18 +64,17 @@ int run_status(const std::vector<std::string>& args) {
                   "pending, uptime_s, host, pid, version, last_error, last_error_stamp_ns, age_s, "
                   "heartbeat_period_ms, sequence_number}.\n\n"
                   "exit status: 0 (also when no instance answered); 1 DDS could not be joined; 2 usage error.");
-  cmd.add_option("--domain", "N", "DDS domain id", "0");
+  add_participant_options(cmd);
   cmd.add_option("--wait", "S", "listen this long for heartbeats", "2");
   cmd.add_flag("--json", "print the instances as JSON");
-  cmd.add_option("--qos", "FILE.xml", "endpoint QoS profiles", GBC_DEFAULT_QOS_FILE);
   cmd.set_positional_count(0, 0);
   cmd.parse(args);
   if (cmd.help_requested()) {
     std::cout << cmd.help();
     return kExitOk;
   }
-  const long long domain = cmd.integer_option("--domain");
-  if (domain < 0 || domain > 232) throw UsageError("--domain must be in [0, 232], got " + cmd.option("--domain"));
+  const dds::ParticipantOptions po = participant_options(cmd, "status");
+  const int domain = po.domain;
   const double wait_s = cmd.number_option("--wait");
   if (!(wait_s >= 0) || wait_s > 3600) throw UsageError("--wait must be in [0, 3600] s, got " + cmd.option("--wait"));
 
@@ -94,10 +94,6 @@ int run_status(const std::vector<std::string>& args) {
         auto it = handles.find(info.instance_handle);
         if (it != handles.end()) latest.erase(it->second);
       });
-  dds::ParticipantOptions po;
-  po.domain = static_cast<int>(domain);
-  po.name = "gbc-status-" + std::to_string(getpid());
-  po.qos_file = cmd.option("--qos");
   std::unique_ptr<dds::Participant> participant;  // after the listener: deleted first
   try {
     participant = std::make_unique<dds::Participant>(po);

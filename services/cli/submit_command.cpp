@@ -25,6 +25,7 @@
 #include "dds/grasp_result_convert.h"
 #include "mesh/intake_mesh.h"
 #include "subcommands.h"
+#include "tool_participant.h"
 #include "viz/render_grasp.h"
 
 namespace gbc::cli {
@@ -86,8 +87,7 @@ int run_submit(const std::vector<std::string>& args) {
   cmd.add_option("--timeout", "S", "give up on a request after S seconds (also its timeout_ms for the services)", "60");
   cmd.add_flag("--json", "print the results as JSON on stdout (summaries go to stderr)");
   cmd.add_option("--png-dir", "DIR", "write a picture of each grasp to DIR/<object>.png (the mesh and the contacts)");
-  cmd.add_option("--domain", "N", "DDS domain id", "0");
-  cmd.add_option("--qos", "FILE.xml", "endpoint QoS profiles", GBC_DEFAULT_QOS_FILE);
+  add_participant_options(cmd);
   cmd.add_option("--fingers", "N", "fingertips (0: the planner's)", "0");
   cmd.add_option("--mu", "M", "friction coefficient (0: the planner's)", "0");
   cmd.add_option("--edges", "K", "friction cone edges (0: the planner's)", "0");
@@ -110,8 +110,8 @@ int run_submit(const std::vector<std::string>& args) {
   }
   const double timeout_s = cmd.number_option("--timeout");
   if (!(timeout_s > 0) || timeout_s > 86400) throw UsageError("--timeout must be in (0, 86400] s, got " + cmd.option("--timeout"));
-  const long long domain = cmd.integer_option("--domain");
-  if (domain < 0 || domain > 232) throw UsageError("--domain must be in [0, 232], got " + cmd.option("--domain"));
+  const dds::ParticipantOptions po = participant_options(cmd, "submit");
+  const int domain = po.domain;
   const long long repeat = cmd.integer_option("--repeat");
   const long long max_in_flight = cmd.integer_option("--max-in-flight");
   if (repeat < 1) throw UsageError("--repeat must be >= 1, got " + cmd.option("--repeat"));
@@ -159,10 +159,6 @@ int run_submit(const std::vector<std::string>& args) {
   }
   if (jobs.empty()) return first_failure;
 
-  dds::ParticipantOptions po;
-  po.domain = static_cast<int>(domain);
-  po.name = "gbc-submit-" + std::to_string(getpid());
-  po.qos_file = cmd.option("--qos");
   dds::Participant participant(po);
 
   std::mutex mutex;

@@ -31,6 +31,7 @@
 #include "grasp/force_closure_certificate.h"
 #include "grasp_result_json.h"
 #include "subcommands.h"
+#include "tool_participant.h"
 
 namespace gbc::cli {
 
@@ -229,19 +230,18 @@ int run_watch(const std::vector<std::string>& args) {
           std::to_string(kExitUnverified) + " an OK result whose certificate failed either check; " +
           std::to_string(kExitTimeout) + " --timeout passed before --count results arrived; 1 DDS could not be " +
           "joined, internal error; 2 usage error. SIGINT / SIGTERM stop it like --timeout without --count.");
-  cmd.add_option("--domain", "N", "DDS domain id", "0");
+  add_participant_options(cmd);
   cmd.add_option("--count", "K", "stop after K results (0: no limit)", "0");
   cmd.add_option("--timeout", "S", "stop after S seconds (0: no limit)", "0");
   cmd.add_flag("--json", "one JSON document per result and line");
-  cmd.add_option("--qos", "FILE.xml", "endpoint QoS profiles", GBC_DEFAULT_QOS_FILE);
   cmd.set_positional_count(0, 0);
   cmd.parse(args);
   if (cmd.help_requested()) {
     std::cout << cmd.help();
     return kExitOk;
   }
-  const long long domain = cmd.integer_option("--domain");
-  if (domain < 0 || domain > 232) throw UsageError("--domain must be in [0, 232], got " + cmd.option("--domain"));
+  const dds::ParticipantOptions po = participant_options(cmd, "watch");
+  const int domain = po.domain;
   const long long count = cmd.integer_option("--count");
   if (count < 0) throw UsageError("--count must be >= 0, got " + cmd.option("--count"));
   const double timeout_s = cmd.number_option("--timeout");
@@ -257,10 +257,6 @@ int run_watch(const std::vector<std::string>& args) {
     queue.push_back(std::move(r));
     arrived.notify_one();
   });
-  dds::ParticipantOptions po;
-  po.domain = static_cast<int>(domain);
-  po.name = "gbc-watch-" + std::to_string(getpid());
-  po.qos_file = cmd.option("--qos");
   std::unique_ptr<dds::Participant> participant;  // declared after the listener: deleted first
   try {
     participant = std::make_unique<dds::Participant>(po);

@@ -120,6 +120,17 @@ void fill_grasp_result(const HandlePlan& plan, const HandlePlanOptions& options,
   out.seed(options.planner.seed);
 }
 
+std::vector<gbc::msg::StepTiming> plan_step_timings(const HandlePlan& plan) {
+  std::vector<gbc::msg::StepTiming> steps(3);
+  steps[0].name("mass_properties");
+  steps[0].elapsed_ms(plan.mass_properties_ms);
+  steps[1].name("planning");
+  steps[1].elapsed_ms(plan.planning_ms);
+  steps[2].name("verification");
+  steps[2].elapsed_ms(plan.verification_ms);
+  return steps;
+}
+
 void fill_failed_grasp_result(gbc::msg::ResultStatus status, gbc::msg::PipelineStage stage, const std::string& reason,
                               const std::string& message, gbc::msg::GraspResult& out) {
   out.status(status);

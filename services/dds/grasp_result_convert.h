@@ -28,6 +28,10 @@ struct GraspResultContext {
 void fill_grasp_result(const HandlePlan& plan, const HandlePlanOptions& options, const GraspResultContext& context,
                        gbc::msg::GraspResult& out);
 
+/// The planning stage's steps for PipelineTrace.plan.steps: "mass_properties", "planning",
+/// "verification" with their wall times, ms.
+std::vector<gbc::msg::StepTiming> plan_step_timings(const HandlePlan& plan);
+
 /// A failed request's GraspResult (no plan): status, failed stage, reason and sentence.
 void fill_failed_grasp_result(gbc::msg::ResultStatus status, gbc::msg::PipelineStage stage, const std::string& reason,
                               const std::string& message, gbc::msg::GraspResult& out);

@@ -162,6 +162,12 @@ class ShardedWork {
     cv_.notify_all();
   }
 
+  /// Whether `id` is finished, here or anywhere (mark_done, a peer's finished list, finish).
+  bool is_done(const std::string& id) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return done_.count(id) != 0;
+  }
+
   /// Ids started here and not yet finished.
   std::vector<std::string> working_on() const {
     std::lock_guard<std::mutex> lock(mutex_);

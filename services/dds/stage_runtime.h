@@ -6,8 +6,6 @@
 
 #include <atomic>
 #include <chrono>
-#include <deque>
-#include <set>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -114,7 +112,7 @@ class StageRuntimeBase {
   void request_stop();
   bool stop_requested() const;
 
-  /// Whether the request's GraspResult has been seen.
+  /// Whether the request is finished (its GraspResult seen, or a peer of this stage finished it).
   virtual bool is_done(const std::string& id) const = 0;
 
  protected:
@@ -183,7 +181,7 @@ class StageRuntime : public StageRuntimeBase {
     return work_.offer(id, steady_deadline(deadline_ns), merge);
   }
 
-  bool is_done(const std::string& id) const override { return done_ids_check(id); }
+  bool is_done(const std::string& id) const override { return work_.is_done(id); }
 
   /// Takes and processes owned requests until request_stop() or a signal; `process` must write
   /// the stage's output (or a failure) for the item. Returns after the work in hand.
@@ -219,19 +217,7 @@ class StageRuntime : public StageRuntimeBase {
     }
   }
   void peer_gone(const std::string& name) override { work_.peer_gone(name); }
-  void request_done(const std::string& id) override {
-    {
-      std::lock_guard<std::mutex> lock(done_mutex_);
-      if (done_set_.insert(id).second) {
-        done_order_.push_back(id);
-        if (done_order_.size() > 16384) {
-          done_set_.erase(done_order_.front());
-          done_order_.pop_front();
-        }
-      }
-    }
-    work_.mark_done(id);
-  }
+  void request_done(const std::string& id) override { work_.mark_done(id); }
   void fill_work_status(gbc::msg::ServiceStatus& s) override {
     std::vector<gbc::msg::RequestId> working, finished;
     for (const std::string& id : work_.working_on()) working.emplace_back(id);
@@ -251,15 +237,7 @@ class StageRuntime : public StageRuntimeBase {
     w.max_pending = o.max_pending;
     return w;
   }
-  bool done_ids_check(const std::string& id) const {
-    std::lock_guard<std::mutex> lock(done_mutex_);
-    return done_set_.count(id) != 0;
-  }
-
   Work work_;
-  mutable std::mutex done_mutex_;
-  std::set<std::string> done_set_;
-  std::deque<std::string> done_order_;
 };
 
 }  // namespace gbc::dds

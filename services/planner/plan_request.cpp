@@ -93,14 +93,7 @@ void plan_request(const gbc::msg::SegmentedMesh& mesh, const gbc::msg::HandleCho
     }
     dds::fill_grasp_result(plan, options, context, out);
     gbc::msg::PipelineTrace trace = out.trace();
-    std::vector<gbc::msg::StepTiming> steps(3);
-    steps[0].name("mass_properties");
-    steps[0].elapsed_ms(plan.mass_properties_ms);
-    steps[1].name("planning");
-    steps[1].elapsed_ms(plan.planning_ms);
-    steps[2].name("verification");
-    steps[2].elapsed_ms(plan.verification_ms);
-    trace.plan().steps(steps);
+    trace.plan().steps(dds::plan_step_timings(plan));
     out.trace(trace);
   } catch (const std::exception& e) {
     dds::fill_failed_grasp_result(gbc::msg::STATUS_INTERNAL_ERROR, gbc::msg::STAGE_PLAN, "internal-error",

@@ -51,7 +51,8 @@ void serve(const dds::ServiceSetup& setup) {
     const dds::StageStart start;
     msg::GraspResult out;
     std::int64_t deadline = 0;
-    if (in.choice && (in.mesh || in.choice->status() != msg::STATUS_OK) && !(item.expired && in.choice->status() == msg::STATUS_OK)) {
+    // A join that failed upstream is answered even past its deadline (with its own status).
+    if (ready(in) && !(item.expired && in.choice->status() == msg::STATUS_OK)) {
       deadline = in.choice->deadline_ns();
       services::plan_request(in.mesh ? *in.mesh : msg::SegmentedMesh(), *in.choice, setup.config.planner, out);
     } else {

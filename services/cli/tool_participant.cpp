@@ -1,0 +1,22 @@
+#include "tool_participant.h"
+
+#include <unistd.h>
+
+namespace gbc::cli {
+
+void add_participant_options(CommandLine& cmd) {
+  cmd.add_option("--domain", "N", "DDS domain id", "0");
+  cmd.add_option("--qos", "FILE.xml", "endpoint QoS profiles", GBC_DEFAULT_QOS_FILE);
+}
+
+dds::ParticipantOptions participant_options(const CommandLine& cmd, const std::string& tool) {
+  const long long domain = cmd.integer_option("--domain");
+  if (domain < 0 || domain > 232) throw UsageError("--domain must be in [0, 232], got " + cmd.option("--domain"));
+  dds::ParticipantOptions po;
+  po.domain = static_cast<int>(domain);
+  po.name = "gbc-" + tool + "-" + std::to_string(getpid());
+  po.qos_file = cmd.option("--qos");
+  return po;
+}
+
+}  // namespace gbc::cli
