@@ -1,11 +1,12 @@
 // Scale-out: 1 segmenter, 3 fitters, 1 classifier and 2 planners share a stream of 200 requests
 // (the 762-vertex sphere, the cheapest generated object, so that the stream fits two cores); one
-// fitter is SIGKILLed in the middle. Every request is answered exactly once (a KEEP_ALL reader of
+// fitter is frozen (SIGSTOP) and then SIGKILLed in the middle. Every request is answered exactly once (a KEEP_ALL reader of
 // gbc/GraspResult counts the samples per request id: no duplicate, none missing), all OK, and the
 // work was spread: the results in before the kill name all three fitters in trace.fit.instance.
 //
 // DDS domain 62 (tests/CMakeLists.txt); the only test of this executable. Labelled "heavy".
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <map>
@@ -24,7 +25,10 @@ using gbc_test::fs::path;
 using namespace std::chrono_literals;
 
 constexpr int kRequests = 200;
-constexpr int kKillAfter = kRequests / 2;  // results in when fitter-b dies
+constexpr int kKillAfter = kRequests / 2;  // results in when fitter-b is frozen
+// Frozen this long before the kill: below the 1 s stale time of the fast timings, so its peers still
+// count it live and leave it its share of the new requests, which it never fits.
+constexpr auto kFrozenBeforeKill = std::chrono::milliseconds(400);
 constexpr std::size_t kInFlight = 24;       // outstanding requests (the MeshRequest writer keeps 64)
 
 }  // namespace
@@ -63,6 +67,8 @@ TEST(ServicesPipeline, ScaleOutAnswersEveryRequestOnceWhenAFitterIsKilled) {
   std::map<std::string, int> fit_before_kill;
   std::set<std::string> open_at_kill;  // requests unanswered when fitter-b died
   bool killed = false;
+  bool frozen = false;
+  Clock::time_point frozen_at{};
   const auto started = Clock::now();
   Clock::time_point kill_time{};
   const auto give_up = started + 240s;
@@ -84,16 +90,14 @@ TEST(ServicesPipeline, ScaleOutAnswersEveryRequestOnceWhenAFitterIsKilled) {
         ++it;
       }
     }
-    if (!killed && results.distinct() >= static_cast<std::size_t>(kKillAfter)) {
-      // Kill fitter-b right after a heartbeat of it that says it is working on something (up to
-      // 3 s), so that the kill leaves work in its hands for the survivors to take over.
-      const auto seen = pipeline.status().latest("fitter-b");
-      const auto arm_until = Clock::now() + 3s;
-      while (Clock::now() < arm_until) {
-        const auto now = pipeline.status().latest("fitter-b");
-        if (now && (!seen || now->sequence_number() > seen->sequence_number()) && now->in_flight() > 0) break;
-        std::this_thread::sleep_for(2ms);
-      }
+    if (!frozen && results.distinct() >= static_cast<std::size_t>(kKillAfter)) {
+      // Freeze fitter-b first (SIGSTOP) and keep streaming for less than the stale time, so that
+      // requests it owns pile up unfitted in its hands whatever the machine's speed; then kill it.
+      ASSERT_EQ(::kill(pipeline.process("fitter-b").pid(), SIGSTOP), 0);
+      frozen = true;
+      frozen_at = Clock::now();
+    }
+    if (frozen && !killed && Clock::now() - frozen_at >= kFrozenBeforeKill) {
       pipeline.process("fitter-b").kill();
       for (const auto& [id, received] : results.all()) ++fit_before_kill[received.front().result.trace().fit().instance().to_string()];
       for (const std::string& id : outstanding) {
