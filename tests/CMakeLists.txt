@@ -11,6 +11,7 @@ include(GoogleTest)
 #   63  tests/services/pipeline/pipeline_late_start_test
 #   64  tests/services/pipeline/pipeline_replay_test
 #   70  tests/interop/interop_cyclone_test
+#   71  tests/deploy/multihost_test (its hosts are network namespaces of their own)
 #   90, 91  tests/services/bench/bench_services (a bench, not a ctest; its default and soak domains)
 set(GBC_TEST_DDS_PROFILES "${CMAKE_CURRENT_SOURCE_DIR}/dds/loopback_profiles.xml")
 
@@ -47,3 +48,4 @@ add_subdirectory(common)
 add_subdirectory(idl)
 add_subdirectory(services)
 add_subdirectory(interop)
+add_subdirectory(deploy)

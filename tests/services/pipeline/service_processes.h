@@ -295,8 +295,15 @@ class ServicePipeline {
   StatusWatcher& status() { return *status_; }
 
   /// Starts `stage` ("segmenter", ...) as instance `instance` with the fast timings and `extra` flags.
-  ChildProcess& start(const std::string& stage, const std::string& instance, const std::vector<std::string>& extra = {}) {
-    std::vector<std::string> argv = {service_binary(stage), "--domain", std::to_string(domain_), "--instance", instance};
+  /// `launcher` goes before the executable, e.g. {"/usr/sbin/ip", "netns", "exec", NAME} (it must exec it, so
+  /// that the child's pid is the service's).
+  ChildProcess& start(const std::string& stage, const std::string& instance, const std::vector<std::string>& extra = {},
+                      const std::vector<std::string>& launcher = {}) {
+    std::vector<std::string> argv = launcher;
+    for (const std::string& a : {service_binary(stage), std::string("--domain"), std::to_string(domain_),
+                                 std::string("--instance"), instance}) {
+      argv.push_back(a);
+    }
     for (const std::string& a : fast_timings()) argv.push_back(a);
     for (const std::string& a : extra) argv.push_back(a);
     const fs::path log = fs::path(GBC_TEST_BINARY_DIR) / (name_ + "_" + instance + ".log");
