@@ -64,6 +64,11 @@ Endpoints make_endpoints(fdds::DomainParticipant* p, MemoryManagementPolicy_t po
   Endpoints e;
   const std::string topic_name = "gbc_test/MeshRequest/" + std::to_string(getpid());
   fdds::TypeSupport type(new gbc::msg::MeshRequestPubSubType());
+  // As the services do (services/dds/participant.cpp): no TypeObject in discovery. Fast DDS 2.9
+  // builds a dynamic type from every peer's TypeObject on its receive threads and crashes now
+  // and then (DynamicType::get_all_members) when tests in other processes share the domain.
+  type->auto_fill_type_information(false);
+  type->auto_fill_type_object(false);
   if (type.register_type(p) != ReturnCode_t::RETCODE_OK) return e;
   fdds::Topic* topic = p->create_topic(topic_name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
   fdds::Publisher* pub = p->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
