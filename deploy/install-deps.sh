@@ -25,6 +25,11 @@ packages=(
   libcgal-dev libglpk-dev
   # another vendor's DDS for the interop test (tests/interop): Eclipse Cyclone DDS C API and its idlc
   cyclonedds-dev cyclonedds-tools
+  # DDS Security (--secure): openssl makes the identities (deploy/security/make-identities.sh);
+  # libssl and tinyxml2 check the files before Fast DDS reads them (services/dds/participant_security.cpp)
+  openssl libssl-dev libtinyxml2-dev
+  # fuzzing (tests/fuzz): clang++-14, libFuzzer and the sanitizer runtimes, llvm-symbolizer for stacks
+  clang-14 libclang-rt-14-dev llvm-14
 )
 
 missing=()

@@ -21,12 +21,18 @@ function(gbc_generate_idl out_var output_dir)
       list(APPEND outputs "${output_dir}/${stem}${suffix}.h" "${output_dir}/${stem}${suffix}.cxx")
     endforeach()
   endforeach()
+  # The generated sources, "|"-separated, for the length guard (guard_sequence_lengths.cmake).
+  set(sources ${outputs})
+  list(FILTER sources INCLUDE REGEX "\\.cxx$")
+  string(REPLACE ";" "|" sources "${sources}")
   add_custom_command(
     OUTPUT ${outputs}
     COMMAND ${CMAKE_COMMAND} -E make_directory "${output_dir}"
     COMMAND "${FASTDDSGEN_EXECUTABLE}" -typeobject -replace
             -I "${CMAKE_CURRENT_SOURCE_DIR}" -d "${output_dir}" ${idl_files}
-    DEPENDS ${idl_files}
+    COMMAND ${CMAKE_COMMAND} "-DGBC_GENERATED_SOURCES=${sources}"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/guard_sequence_lengths.cmake"
+    DEPENDS ${idl_files} "${CMAKE_CURRENT_SOURCE_DIR}/guard_sequence_lengths.cmake"
     WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
     COMMENT "fastddsgen: generating ${output_dir}"
     VERBATIM)

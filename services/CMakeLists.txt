@@ -13,6 +13,8 @@ add_library(gbc_services STATIC
   dds/topics.cpp
   dds/endpoint_qos.cpp
   dds/participant.cpp
+  dds/participant_security.cpp
+  dds/handshake_watch.cpp
   dds/rendezvous.cpp
   dds/stage_runtime.cpp
   dds/service_main.cpp
@@ -22,6 +24,7 @@ add_library(gbc_services STATIC
   dds/part_models_convert.cpp
   dds/grasp_result_convert.cpp
   dds/recording.cpp
+  dds/request_journal.cpp
   segmenter/segment_request.cpp
   fitter/fit_request.cpp
   classifier/classify_request.cpp
@@ -30,8 +33,12 @@ add_library(gbc_services STATIC
 target_include_directories(gbc_services PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gbc_services PUBLIC gbc_common gbc_idl gbc_command_line fastrtps fastcdr Threads::Threads
                                    PRIVATE gbc_warnings)
-find_package(SQLite3 REQUIRED)  # dds/recording.cpp (gbc record / replay)
+find_package(SQLite3 REQUIRED)  # dds/recording.cpp (gbc record / replay), dds/request_journal.cpp (--state-dir)
 target_link_libraries(gbc_services PRIVATE SQLite::SQLite3)
+# dds/participant_security.cpp (--secure): checks certificates and signed documents before Fast DDS does
+find_package(OpenSSL REQUIRED)
+find_package(tinyxml2 REQUIRED)
+target_link_libraries(gbc_services PRIVATE OpenSSL::Crypto tinyxml2::tinyxml2)
 set(GBC_DEFAULT_QOS_FILE "${PROJECT_SOURCE_DIR}/deploy/dds/qos.xml")
 set(GBC_DEFAULT_HANDLE_MODEL "${PROJECT_SOURCE_DIR}/common/classify/model/handle_model.yml")
 target_compile_definitions(gbc_services PUBLIC

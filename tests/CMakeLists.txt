@@ -10,9 +10,15 @@ include(GoogleTest)
 #   62  tests/services/pipeline/pipeline_scale_out_test
 #   63  tests/services/pipeline/pipeline_late_start_test
 #   64  tests/services/pipeline/pipeline_replay_test
+#   65  tests/services/security/security_access_test
+#   66  tests/services/security/security_start_test
+#   67  tests/services/security/secure_pipeline_test
+#   68  tests/services/pipeline/pipeline_restart_test
+#   69  tests/services/pipeline/pipeline_chaos_test
 #   70  tests/interop/interop_cyclone_test
 #   71  tests/deploy/multihost_test (its hosts are network namespaces of their own)
-#   90, 91  tests/services/bench/bench_services (a bench, not a ctest; its default and soak domains)
+#   90, 91, 92  tests/services/bench/bench_services (a bench, not a ctest; its default, soak and load domains)
+#   93, 94  tests/services/security/bench_security (a bench: its unsecured and secured pipelines)
 set(GBC_TEST_DDS_PROFILES "${CMAKE_CURRENT_SOURCE_DIR}/dds/loopback_profiles.xml")
 
 # gbc_add_test(NAME SOURCES... [LIBS ...] [DDS_DOMAIN N]): one GoogleTest executable registered
@@ -49,3 +55,4 @@ add_subdirectory(idl)
 add_subdirectory(services)
 add_subdirectory(interop)
 add_subdirectory(deploy)
+add_subdirectory(fuzz)

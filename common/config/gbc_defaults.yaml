@@ -6,19 +6,18 @@
 segmenter:                              # SegmenterOptions (common/pipeline/segment_mesh.h)
   method: chen                          # chen (Chen & Georganas watershed) | zhang (Zhang et al. region growing) | none (the whole mesh is one part)
   chen:                                 # ChenSegmentationOptions (common/segmentation/chen_segmentation.h), used when method is chen
-    neighbourhood: rings_from_density   # when rings is 0: rings_from_density (k from #V, narrowed while the boundary is too wide) | radius_patch (geodesic disc of patch_radius_fraction)
-    patch_radius_fraction: 0.05         # radius_patch: disc radius as a fraction of sqrt(area of the vertex's component), (0, 1]
-    min_coherence: 0.3                  # patch: concaveness is void where |sum A n| / sum A over the patch is below this, [0, 1]
-    saddle_balance: 1                   # quadric-fit curvature: a saddle's weaker principal curvature x scale must exceed this x sqrt(curvature_threshold), [0, 1] (0: the product alone)
-    curvature_from_fit: false           # patch: hyperbolic by the quadric fit's K (robust to vertex noise) instead of the angle-deficit sum
+    neighbourhood: auto                 # when rings is 0: auto (noisy or uniform tessellation: radius_patch; adaptive, edge spread above adaptive_edge_spread: rings_from_density) | rings_from_density (k from #V, narrowed while the boundary is too wide) | radius_patch (geodesic disc of patch_radius_fraction)
     rings: 0                            # fixed k-ring neighbourhood when > 0 (the thesis' form); 0: by neighbourhood, [0, 64]
-    max_boundary_fraction: 0.5          # rings_from_density: one ring fewer while boundary vertices cover more than this fraction of the area, (0, 1]
-    noise_fallback: true                # rings_from_density: if the boundary is still too wide at one ring, try the radius patch with fit curvature
-    fallback_max_boundary_ratio: 0.6666666666666666  # noise_fallback: the patch is kept only if its boundary area is below this fraction of the one-ring's, (0, 1]
-    max_rings: 6                        # widest neighbourhood the automatic choice may reach (thesis: 6 for laser scans), [1, 64]
-    noise_spread_limit: 0               # rings_from_density: if > 0, widen by one ring while the MAD of d_s / (k r) exceeds this fraction of concaveness_threshold; 0 disables it
-    concaveness_threshold: 0.02         # dimensionless; concave when d_s / (k r) exceeds it (0.02 ~ a 2-3 degree fold), >= 0
-    curvature_threshold: 0.05           # dimensionless; hyperbolic when -K_k (k r)^2 exceeds it (integrated angle deficit, rad), >= 0
+    adaptive_edge_spread: 6             # auto: 90th / 10th percentile edge length above which the tessellation is adaptive (CAD) and takes the rings, >= 1
+    max_rings: 6                        # widest neighbourhood the density rule may reach (thesis: 6 for laser scans), [1, 64]
+    max_boundary_fraction: 0.5          # rings: one ring fewer while boundary vertices cover more than this fraction of the area, (0, 1]
+    patch_radius_fraction: 0.1          # radius patch: largest disc radius as a fraction of sqrt(area of the vertex's component), (0, 1]
+    patch_stop_coherence: 0.6           # radius patch: the disc stops growing before |sum A n| / sum A would fall below this (thin parts), [0, 1]
+    noise_roughness_ratio: 0.5          # noisy when 5 Taubin steps leave less than this fraction of the one-ring roughness (and it exceeds half the concaveness threshold), (0, 1]
+    denoise_iterations: 20              # Taubin iterations on a noisy mesh before its features; 0: never (nor detected), [0, 1000]
+    saddle_balance: 0.5                 # noisy mesh: a saddle's weaker fitted principal curvature x radius must exceed this x sqrt(curvature_threshold), [0, 1]
+    concaveness_threshold: 0.02         # dimensionless; concave when d_s / scale exceeds it (0.02 ~ a 2-3 degree fold), >= 0
+    curvature_threshold: 0.05           # dimensionless; hyperbolic when -K scale^2 exceeds it (integrated angle deficit, rad), >= 0
     use_curvature: true                 # also mark hyperbolic vertices as boundary ("hyperbolic or concave")
     min_part_area_fraction: 0.02        # region merging: regions under this fraction of the area merge into their longest-boundary neighbour, [0, 1)
     threads: 0                          # feature pass threads; 0 = hardware concurrency (results do not depend on it)
@@ -62,16 +61,17 @@ planner:                                # HandlePlanOptions (common/pipeline/pla
   method: new                           # force-closure test of the nth finger: new (prop. 21 on the bases of the n-1 fingers, certified) | classic (qhull hull of all wrenches)
   new_test:                             # NewForceClosureOptions (common/grasp/new_force_closure.h), method new
     nth_wrenches: normal                # wrenches of the nth finger tried: normal (the normal force, thesis 5.2) | edges (its cone edges) | normal_and_edges
-    best_basis_only: false              # true: only the eq. 4.29 best basis (5.2.2 rapidity test); false: every basis (5.2.1)
+    best_basis_only: false              # true: only the best basis by measure, Best_Basis (5.2.2 rapidity test); false: every basis (5.2.1)
     tolerance: 1e-06                    # accept when every coefficient of the normalised zero combination exceeds this, >= 0
     basis:                              # WrenchBasisOptions (common/grasp/wrench_basis.h)
-      min_hadamard_ratio: 1e-06         # bases with |det| / prod |b_i| at or below this are rank-deficient, [0, 1)
+      min_hadamard_ratio: 1e-06         # relative rank test: bases whose |det| / prod |b_i|, taken with the force and the torque rows each divided by their largest norm (unit-free), is at or below this are rank-deficient, [0, 1)
       max_bases: 0                      # keep at most this many (highest quality first); 0: all
       measure: normalised_volume        # basis score and quality(L): normalised_volume (|det| of unit wrenches, reproduces table 5.4) | simplex_volume (eq. 4.29 as printed)
   hull:                                 # HullForceClosureOptions (common/grasp/hull_force_closure.h)
     rank_tolerance: 1e-09               # singular values below this times the largest count as zero (rank check before qhull), >= 0
     tolerance: 1e-09                    # force closure iff every facet is farther than this x max |w_i| from the origin, >= 0
   quality_threshold: 0                  # Th: re-draw the n-1 fingers while their basis quality is below (0: no constraint, Th0), >= 0
+  redraw_closed_first: true             # re-draw the n-1 fingers when they are force closure on their own (the thesis draws them 'not in force-closure'; any nth finger would do)
   alpha: 0.9                            # after drawing n-1 fingers: with probability alpha try ONE nth finger, otherwise up to nmax (5.2.2), [0, 1]
   nmax: 0                               # nth fingers tried with the same n-1 fingers in the "many" branch; 0: the number of candidates
   best_of: 1                            # 1: the first force-closure grasp; K > 1: the best of the first K by Ferrari-Canny quality

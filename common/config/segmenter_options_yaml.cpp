@@ -23,6 +23,7 @@ const EnumNames<SegmentationMethod>& method_names() {
 // ChenNeighbourhood has no to_string: its enumerators in snake case.
 const EnumNames<ChenNeighbourhood>& neighbourhood_names() {
   static const EnumNames<ChenNeighbourhood> names = {
+      {"auto", ChenNeighbourhood::kAuto},
       {"rings_from_density", ChenNeighbourhood::kRingsFromDensity},
       {"radius_patch", ChenNeighbourhood::kRadiusPatch},
   };
@@ -33,21 +34,22 @@ const EnumNames<ChenNeighbourhood>& neighbourhood_names() {
 template <class Visitor, class Options>
 void chen_fields(Visitor& v, Options& o) {
   const NumberRange unit_open_closed = NumberRange::between(0.0, true, 1.0, false);
+  const NumberRange unit_closed = NumberRange::between(0.0, false, 1.0, false);
+  const NumberRange unit_closed_open = NumberRange::between(0.0, false, 1.0, true);
   v.enumeration("neighbourhood", o.neighbourhood, neighbourhood_names());
-  v.number("patch_radius_fraction", o.patch_radius_fraction, unit_open_closed);
-  v.number("min_coherence", o.min_coherence, NumberRange::between(0.0, false, 1.0, false));
-  v.number("saddle_balance", o.saddle_balance, NumberRange::between(0.0, false, 1.0, false));
-  v.boolean("curvature_from_fit", o.curvature_from_fit);
   v.integer("rings", o.rings, 0, 64);
-  v.number("max_boundary_fraction", o.max_boundary_fraction, unit_open_closed);
-  v.boolean("noise_fallback", o.noise_fallback);
-  v.number("fallback_max_boundary_ratio", o.fallback_max_boundary_ratio, unit_open_closed);
+  v.number("adaptive_edge_spread", o.adaptive_edge_spread, NumberRange::at_least(1.0));
   v.integer("max_rings", o.max_rings, 1, 64);
-  v.number("noise_spread_limit", o.noise_spread_limit, NumberRange::at_least(0.0));
+  v.number("max_boundary_fraction", o.max_boundary_fraction, unit_open_closed);
+  v.number("patch_radius_fraction", o.patch_radius_fraction, unit_open_closed);
+  v.number("patch_stop_coherence", o.patch_stop_coherence, unit_closed);
+  v.number("noise_roughness_ratio", o.noise_roughness_ratio, unit_open_closed);
+  v.integer("denoise_iterations", o.denoise_iterations, 0, 1000);
+  v.number("saddle_balance", o.saddle_balance, unit_closed);
   v.number("concaveness_threshold", o.concaveness_threshold, NumberRange::at_least(0.0));
   v.number("curvature_threshold", o.curvature_threshold, NumberRange::at_least(0.0));
   v.boolean("use_curvature", o.use_curvature);
-  v.number("min_part_area_fraction", o.min_part_area_fraction, NumberRange::between(0.0, false, 1.0, true));
+  v.number("min_part_area_fraction", o.min_part_area_fraction, unit_closed_open);
   v.integer("threads", o.threads, 0);
 }
 

@@ -12,7 +12,7 @@ namespace gbc {
 ///
 ///   method: chen            # chen | zhang | none
 ///   chen:                   # every field of ChenSegmentationOptions, same names
-///     neighbourhood: rings_from_density   # rings_from_density | radius_patch
+///     neighbourhood: auto   # auto | rings_from_density | radius_patch
 ///     rings: 0
 ///     ...
 ///   zhang:                  # every field of ZhangSegmentationOptions, same names

@@ -7,6 +7,7 @@ target_sources(gbc_common PRIVATE
   mean_edge_length.cpp
   gaussian_curvature.cpp
   concaveness.cpp
+  star_sums.cpp
   ring_features.cpp
 )
 # ring_features.cpp splits its pass over std::thread.

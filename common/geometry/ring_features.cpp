@@ -12,19 +12,10 @@
 #include "geometry/input_checks.h"
 #include "geometry/k_ring.h"
 #include "geometry/mean_edge_length.h"
+#include "geometry/star_sums.h"
 
 namespace gbc {
 namespace {
-
-// Everything a vertex contributes to a ring sum, precomputed once and packed contiguously:
-// the ring pass then only adds these records over the (k-1)-ring.
-struct VertexTerms {
-  double deficit;     // angle deficit, radians (eq. 3.1 numerator / 3)
-  double cell_area;   // sum(A_i) / 3 over the star (eq. 3.1 denominator / 3)
-  double star_area;   // sum(A_i) over the star (eq. 3.2 denominator)
-  double nx, ny, nz;  // sum(A_i n_i) over the star (eq. 3.2)
-  double cx, cy, cz;  // sum(A_i c_i) over the star (eq. 3.2)
-};
 
 struct Totals {
   long long ring_vertices = 0;
@@ -34,6 +25,15 @@ struct Totals {
 constexpr int kBlock = 1024;  // vertices per work item
 constexpr int kMinVerticesPerThread = 20000;
 
+void check_options(const RingFeaturesOptions& options) {
+  if (options.rings < 1 || options.threads < 0) {
+    std::ostringstream msg;
+    msg << "compute_ring_features: need rings >= 1 and threads >= 0, got rings " << options.rings
+        << ", threads " << options.threads;
+    throw std::invalid_argument(msg.str());
+  }
+}
+
 }  // namespace
 
 RingFeatures compute_ring_features(const Eigen::Ref<const Eigen::MatrixXd>& vertices,
@@ -41,12 +41,7 @@ RingFeatures compute_ring_features(const Eigen::Ref<const Eigen::MatrixXd>& vert
                                    const VertexAdjacency& adjacency, const FaceGeometry& geometry,
                                    const RingFeaturesOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  if (options.rings < 1 || options.threads < 0) {
-    std::ostringstream msg;
-    msg << "compute_ring_features: need rings >= 1 and threads >= 0, got rings " << options.rings
-        << ", threads " << options.threads;
-    throw std::invalid_argument(msg.str());
-  }
+  check_options(options);
   geometry_detail::require(vertices.rows() == adjacency.num_vertices() &&
                                faces.rows() == adjacency.num_faces &&
                                geometry.areas.size() == faces.rows(),
@@ -55,25 +50,7 @@ RingFeatures compute_ring_features(const Eigen::Ref<const Eigen::MatrixXd>& vert
   const int nv = adjacency.num_vertices();
   const int k = options.rings;
 
-  GaussianCurvatureOptions curvature_options;
-  curvature_options.boundary = options.boundary;
-  const GaussianCurvatureResult one_ring =
-      compute_gaussian_curvature(faces, adjacency, geometry, curvature_options);
-  std::vector<VertexTerms> terms(static_cast<std::size_t>(nv));
-  for (int v = 0; v < nv; ++v) {
-    VertexTerms t{one_ring.angle_deficit(v), one_ring.vertex_area(v), 0, 0, 0, 0, 0, 0, 0};
-    for (int f : adjacency.faces(v)) {
-      const double a = geometry.areas(f);
-      t.star_area += a;
-      t.nx += a * geometry.normals(f, 0);
-      t.ny += a * geometry.normals(f, 1);
-      t.nz += a * geometry.normals(f, 2);
-      t.cx += a * geometry.centroids(f, 0);
-      t.cy += a * geometry.centroids(f, 1);
-      t.cz += a * geometry.centroids(f, 2);
-    }
-    terms[static_cast<std::size_t>(v)] = t;
-  }
+  const std::vector<StarSums> terms = compute_star_sums(faces, adjacency, geometry, options.boundary);
 
   RingFeatures out;
   out.rings = k;
@@ -94,7 +71,7 @@ RingFeatures compute_ring_features(const Eigen::Ref<const Eigen::MatrixXd>& vert
   std::vector<Totals> totals(static_cast<std::size_t>(threads));
   double* curvature = out.curvature.data();
   double* concaveness = out.concaveness.data();
-  const VertexTerms* vt = terms.data();
+  const StarSums* vt = terms.data();
   auto work = [&](int thread_index) {
     KRingWalker walker(adjacency);
     Totals& tot = totals[static_cast<std::size_t>(thread_index)];
@@ -104,37 +81,14 @@ RingFeatures compute_ring_features(const Eigen::Ref<const Eigen::MatrixXd>& vert
       const int end = std::min(nv, begin + kBlock);
       for (int p = begin; p < end; ++p) {
         const IndexSpan ring = walker.collect(p, k - 1);
-        VertexTerms s{0, 0, 0, 0, 0, 0, 0, 0, 0};
-        for (int v : ring) {
-          const VertexTerms& t = vt[v];
-          s.deficit += t.deficit;
-          s.cell_area += t.cell_area;
-          s.star_area += t.star_area;
-          s.nx += t.nx;
-          s.ny += t.ny;
-          s.nz += t.nz;
-          s.cx += t.cx;
-          s.cy += t.cy;
-          s.cz += t.cz;
-        }
+        StarSums s;
+        for (int v : ring) s.add(vt[v]);
         // Gauss-Bonnet over the cells of the (k-1)-ring; eq. 3.1 at k = 1.
-        curvature[p] = s.cell_area > 0.0 ? s.deficit / s.cell_area : 0.0;
+        curvature[p] = s.curvature();
         // Eqs. 3.2-3.4 over the stars of the (k-1)-ring.
-        const double length = std::sqrt(s.nx * s.nx + s.ny * s.ny + s.nz * s.nz);
-        if (s.star_area > 0.0 && length > 0.0) {
-          const double inv = 1.0 / length;
-          const double inv_area = 1.0 / s.star_area;
-          const double nx = s.nx * inv, ny = s.ny * inv, nz = s.nz * inv;
-          concaveness[p] = (s.cx * inv_area - vertices(p, 0)) * nx +
-                           (s.cy * inv_area - vertices(p, 1)) * ny +
-                           (s.cz * inv_area - vertices(p, 2)) * nz;
-          out.plane_normals(p, 0) = nx;
-          out.plane_normals(p, 1) = ny;
-          out.plane_normals(p, 2) = nz;
-        } else {
-          concaveness[p] = 0.0;
-          out.plane_normals.row(p).setZero();
-        }
+        Eigen::Vector3d normal;
+        concaveness[p] = s.concaveness(vertices.row(p).transpose(), &normal);
+        out.plane_normals.row(p) = normal.transpose();
         const int rs = static_cast<int>(ring.size());
         tot.ring_vertices += rs;
         tot.max_ring_vertices = std::max(tot.max_ring_vertices, rs);
@@ -178,12 +132,7 @@ RingFeatures compute_ring_features(const Eigen::Ref<const Eigen::MatrixXd>& vert
                                    const Eigen::Ref<const Eigen::MatrixXi>& faces,
                                    const RingFeaturesOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  if (options.rings < 1 || options.threads < 0) {
-    std::ostringstream msg;
-    msg << "compute_ring_features: need rings >= 1 and threads >= 0, got rings " << options.rings
-        << ", threads " << options.threads;
-    throw std::invalid_argument(msg.str());
-  }
+  check_options(options);
   const FaceGeometry geometry = compute_face_geometry(vertices, faces);  // validates
   const VertexAdjacency adjacency =
       build_vertex_adjacency(faces, static_cast<int>(vertices.rows()));

@@ -5,6 +5,7 @@ find_package(yaml-cpp REQUIRED)  # hand models (deploy/hands/*.yaml)
 target_sources(gbc_common PRIVATE
   contact.cpp
   contact_wrenches.cpp
+  wrench_determinants.cpp
   wrench_basis.cpp
   new_force_closure.cpp
   hull_force_closure.cpp

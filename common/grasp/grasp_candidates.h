@@ -1,10 +1,30 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "grasp/contact_wrenches.h"
 
 namespace gbc {
+
+/// How far points stray from a line: the line runs through the two farthest points (beyond 16
+/// points: from the first point to the point farthest from it, O(k) instead of O(k^2)).
+struct LineSpread {
+  double span = 0.0;          ///< length of that line segment, m
+  double max_distance = 0.0;  ///< largest distance of a point from the line, m
+};
+
+/// @param points k x 3, m. @return span 0 for fewer than 2 distinct points.
+LineSpread line_spread(const Eigen::Ref<const Eigen::MatrixXd>& points);
+
+class GraspCandidates;
+
+/// Largest component, along the mean outward normal of the used candidates, of any of their
+/// friction-cone edges. Negative: every cone points away from that direction (all normals nearly
+/// parallel, e.g. a flat patch), so no combination of contact forces pushes along it and force
+/// closure is impossible. +infinity when the mean normal (nearly) vanishes.
+/// @param used one flag per candidate, or nullptr for all.
+double cone_margin_along_mean_normal(const GraspCandidates& candidates, const std::vector<char>* used);
 
 /// Candidate fingertip locations with their primitive and normal wrenches computed once (the
 /// thesis' "wrenches associated to each of its vertices are firstly computed", 4.4), so that a
@@ -34,6 +54,10 @@ class GraspCandidates {
   int part() const { return part_; }
   const WrenchMatrix& edge_wrenches() const { return edge_wrenches_; }
   const WrenchMatrix& normal_wrenches() const { return normal_wrenches_; }
+  /// line_spread of all positions, computed once (the planner's alignment check).
+  const LineSpread& spread() const { return spread_; }
+  /// cone_margin_along_mean_normal of all candidates, computed once (the planner's one-sided check).
+  double cone_margin() const { return cone_margin_; }
 
  private:
   Eigen::MatrixXd positions_;
@@ -43,6 +67,8 @@ class GraspCandidates {
   int part_;
   WrenchMatrix edge_wrenches_;
   WrenchMatrix normal_wrenches_;
+  LineSpread spread_;
+  double cone_margin_ = 0.0;
 };
 
 }  // namespace gbc

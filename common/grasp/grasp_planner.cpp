@@ -54,42 +54,9 @@ void check_grasp_planner_options(const GraspPlannerOptions& o) {
 }
 
 bool non_aligned(const Eigen::Ref<const Eigen::MatrixXd>& points, double tolerance) {
-  const Eigen::Index k = points.rows();
-  if (k < 3) return false;
-  Eigen::Index a = 0;
-  Eigen::Index b = 0;
-  double span2 = 0.0;
-  if (k <= 16) {
-    for (Eigen::Index i = 0; i < k; ++i) {
-      for (Eigen::Index j = i + 1; j < k; ++j) {
-        const double d2 = (points.row(i) - points.row(j)).squaredNorm();
-        if (d2 > span2) {
-          span2 = d2;
-          a = i;
-          b = j;
-        }
-      }
-    }
-  } else {
-    // Large sets (all candidates): O(k) line through a point and the point farthest from it,
-    // whose length is at least half the diameter.
-    for (Eigen::Index j = 1; j < k; ++j) {
-      const double d2 = (points.row(j) - points.row(0)).squaredNorm();
-      if (d2 > span2) {
-        span2 = d2;
-        b = j;
-      }
-    }
-  }
-  if (!(span2 > 0.0)) return false;
-  const Eigen::Vector3d origin = points.row(a).transpose();
-  const Eigen::Vector3d axis = (points.row(b).transpose() - origin) / std::sqrt(span2);
-  const double limit = tolerance * std::sqrt(span2);
-  for (Eigen::Index i = 0; i < k; ++i) {
-    const Eigen::Vector3d v = points.row(i).transpose() - origin;
-    if ((v - v.dot(axis) * axis).norm() > limit) return true;
-  }
-  return false;
+  if (points.rows() < 3) return false;
+  const LineSpread spread = line_spread(points);
+  return spread.span > 0.0 && spread.max_distance > tolerance * spread.span;
 }
 
 GraspPlanResult plan_grasp(const Eigen::Ref<const Eigen::MatrixXd>& positions,
@@ -159,7 +126,8 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
                     "only " + std::to_string(count) + " candidate points for " + std::to_string(n) +
                         " fingers");
   }
-  if (!non_aligned(positions, o.alignment_tolerance)) {
+  const LineSpread& spread = candidates.spread();  // non_aligned(positions), computed once per candidate set
+  if (!(spread.span > 0.0 && spread.max_distance > o.alignment_tolerance * spread.span)) {
     return no_grasp(r, NoGraspReason::kAlignedCandidates,
                     "all candidate points lie on one line: no three non-aligned fingertips (prop. 18)");
   }
@@ -168,28 +136,17 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
     // of contact forces can push along d: force closure is impossible. The mean outward normal
     // is the natural d (flat patch, all normals parallel). With a hand, only the candidates some
     // finger reaches count (a hand spanning too little of a large handle).
-    std::vector<char> used(static_cast<std::size_t>(count), reach.empty() ? 1 : 0);
-    for (const std::vector<int>& own : reach)
-      for (const int c : own) used[static_cast<std::size_t>(c)] = 1;
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    int used_count = 0;
-    for (int i = 0; i < count; ++i) {
-      if (!used[static_cast<std::size_t>(i)]) continue;
-      mean += normals.row(i).transpose();
-      ++used_count;
+    double most = candidates.cone_margin();
+    if (!reach.empty()) {
+      std::vector<char> used(static_cast<std::size_t>(count), 0);
+      for (const std::vector<int>& own : reach)
+        for (const int c : own) used[static_cast<std::size_t>(c)] = 1;
+      most = cone_margin_along_mean_normal(candidates, &used);
     }
-    if (mean.norm() > 1e-9 * used_count) {
-      mean.normalize();
-      double most = -std::numeric_limits<double>::infinity();
-      for (int i = 0; i < count; ++i) {
-        if (!used[static_cast<std::size_t>(i)]) continue;
-        most = std::max(most, (mean.transpose() * edge_w.block(0, i * m, 3, m)).maxCoeff());
-      }
-      if (most < 0.0) {
-        return no_grasp(r, NoGraspReason::kOneSidedCones,
-                        "every friction cone points away from the mean normal (all normals nearly "
-                        "parallel, e.g. a flat handle): no force-closure grasp exists");
-      }
+    if (most < 0.0) {
+      return no_grasp(r, NoGraspReason::kOneSidedCones,
+                      "every friction cone points away from the mean normal (all normals nearly "
+                      "parallel, e.g. a flat handle): no force-closure grasp exists");
     }
   }
 
@@ -206,6 +163,12 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
   double best_quality = -std::numeric_limits<double>::infinity();
   bool done = false;
   bool out_of_time = false;
+  // One test object for the whole search: reset() per draw reuses its buffers.
+  const bool need_bases = o.method == ForceClosureMethod::kNew || o.quality_threshold > 0.0 || o.redraw_closed_first;
+  NewForceClosureOptions test_options = o.new_test;
+  if (o.method == ForceClosureMethod::kClassic) test_options.best_basis_only = true;  // quality(L) only
+  NewForceClosureTest test(test_options);
+  const bool closure_first = o.method == ForceClosureMethod::kClassic || !o.new_test.best_basis_only;
 
   auto spaced = [&](int candidate, int upto) {
     for (int k = 0; k < upto; ++k) {
@@ -238,15 +201,28 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
     for (int k = 0; k < n - 1; ++k) {
       first_w.middleCols(k * m, m) = edge_w.middleCols(first[static_cast<std::size_t>(k)] * m, m);
     }
-    // Find_Basis and quality(L_basis) (4.5.2); the classic planner needs them only for a threshold.
-    const bool need_bases = o.method == ForceClosureMethod::kNew || o.quality_threshold > 0.0;
-    NewForceClosureOptions test_options = o.new_test;
-    if (o.method == ForceClosureMethod::kClassic) test_options.best_basis_only = true;  // quality(L) only
-    const NewForceClosureTest test = need_bases ? NewForceClosureTest(first_w, test_options)
-                                                : NewForceClosureTest(WrenchMatrix(6, 0), test_options);
-    if (need_bases && (test.bases().empty() || test.quality() < o.quality_threshold)) {
-      ++(test.bases().empty() ? r.rejected_geometry : r.rejected_threshold);
-      continue;
+    // Find_Basis and quality(L_basis) (4.5.2); the classic planner needs the determinants only for
+    // a threshold and the force-closure check of the first fingers. Below the threshold reset
+    // stops as soon as a bound decides it (the same for both methods).
+    if (need_bases) {
+      test.reset(first_w, o.quality_threshold);
+      if (test.below_min_quality()) {
+        ++r.rejected_threshold;
+        continue;
+      }
+      if (!test.has_bases() || test.quality() < o.quality_threshold) {
+        ++(!test.has_bases() ? r.rejected_geometry : r.rejected_threshold);
+        continue;
+      }
+      // Force-closure first fingers are re-drawn: checked before the nth fingers when testing
+      // them costs more than the check (qhull; every basis, where closed fingers pass many
+      // bases), and only once a grasp is accepted with Best_Basis alone (one solve per nth
+      // finger; most draws reject theirs and are re-drawn anyway, so the grasps found follow the
+      // same distribution, from a different random stream).
+      if (o.redraw_closed_first && closure_first && test.first_fingers_closure()) {
+        ++r.rejected_closed;
+        continue;
+      }
     }
     // 5.2.2: x < alpha -> one nth finger then re-draw; otherwise up to nmax (ntry <= nmax, 4.4).
     const int tries = rng.uniform() < o.alpha ? 1 : nmax;
@@ -284,9 +260,8 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
         }
         fc = out.accepted;
         if (fc) {
-          const WrenchBasis& basis = test.bases()[static_cast<std::size_t>(out.basis)];
           for (int i = 0; i < 6; ++i) {
-            const int col = basis.columns[static_cast<std::size_t>(i)];
+            const int col = out.columns[static_cast<std::size_t>(i)];
             cert.basis[static_cast<std::size_t>(i)] = WrenchId{col / m, col % m};
           }
           cert.gamma = WrenchId{n - 1, gamma_edge};
@@ -300,6 +275,10 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
         quality = h.quality;
       }
       if (!fc) continue;
+      if (o.redraw_closed_first && !closure_first && test.first_fingers_closure()) {
+        ++r.rejected_closed;
+        break;  // re-draw the first fingers
+      }
       ++r.grasps_found;
       if (std::isnan(quality) && (o.compute_quality || o.best_of > 1)) {
         full_w.leftCols((n - 1) * m) = first_w;

@@ -29,6 +29,8 @@ struct GraspPlannerOptions {
   NewForceClosureOptions new_test;              ///< nth-finger wrenches, bases, tolerance (kNew)
   HullForceClosureOptions hull;                 ///< tolerances of the classic test and of the reported quality
   double quality_threshold = 0.0;               ///< Th: re-draw the n-1 fingers while their quality(L) (new_test.basis.measure) is below (0: no constraint, Th0)
+  bool redraw_closed_first = true;              ///< re-draw the n-1 fingers when their own wrenches are already force closure (5.2.1 and 5.2.2 draw first fingers "not in force-closure"): any nth finger would do, so the new test accepts every one and brings no quality (about a third of the draws on the sphere); both methods use the same check
+
   double alpha = 0.9;                           ///< after drawing n-1 fingers: with probability alpha try ONE nth finger, otherwise up to nmax (5.2.2; 0.9 was the thesis' best at Th0)
   int nmax = 0;                                 ///< nth fingers tried with the same n-1 fingers in the "many" branch (ntry <= nmax, 4.4; Npoints in 5.2.2); 0: the number of candidates
   int best_of = 1;                              ///< K: 1 returns the first force-closure grasp; K > 1 the best of the first K by Ferrari-Canny quality
@@ -74,6 +76,7 @@ struct GraspPlanResult {
   std::int64_t first_draws = 0;          ///< n-1 finger sets drawn (including rejected ones)
   std::int64_t rejected_geometry = 0;    ///< draws rejected for spacing or alignment
   std::int64_t rejected_threshold = 0;   ///< draws rejected by the quality threshold
+  std::int64_t rejected_closed = 0;      ///< draws re-drawn because the n-1 fingers were force closure already (redraw_closed_first)
   std::int64_t nth_tests = 0;            ///< force-closure tests of an nth finger
   int grasps_found = 0;                  ///< force-closure grasps seen (<= best_of)
   double elapsed_ms = 0.0;               ///< wall-clock time of the search
@@ -82,18 +85,20 @@ struct GraspPlanResult {
 /// Plans an n-finger force-closure grasp on candidate contact points (e.g. the vertices of the
 /// handle part with their outward normals), by the randomised search of thesis 4.4 / 4.5.2 / 5.2.2:
 ///  1. draw n-1 distinct candidates uniformly, spaced by min_spacing and non-aligned;
-///  2. enumerate their rank-6 wrench bases; re-draw while quality(L) < quality_threshold;
+///  2. enumerate their rank-6 wrench bases; re-draw while quality(L) < quality_threshold, and
+///     (redraw_closed_first) while the n-1 fingers are force closure on their own, as the
+///     thesis' experiments draw them;
 ///  3. with probability alpha test one random nth finger, otherwise up to nmax of them;
 ///  4. stop at the first force-closure grasp (or keep the best of best_of by Ferrari-Canny).
-/// The n-1 fingers are not checked for force closure themselves (the thesis excludes such
-/// draws in its experiments); that would only make the nth finger easier, never unsound.
 ///
 /// @param positions      #C x 3 candidate points, metres, object frame.
 /// @param normals        #C x 3 outward normals (any positive length).
 /// @param center_of_mass torque reference, metres (volume centroid of the whole object).
 /// @param options        see GraspPlannerOptions.
 /// @throws std::invalid_argument on mismatched or non-finite arrays, zero normals, or invalid
-///         options (the message names the field and value).
+///         options (the message names the field and value); and, when a draw of n-1 fingers needs
+///         its bases (method kNew or a quality threshold), if (n-1) m exceeds 24 (kMaxBasisColumns:
+///         C(k, 6) bases would not fit in memory).
 GraspPlanResult plan_grasp(const Eigen::Ref<const Eigen::MatrixXd>& positions,
                            const Eigen::Ref<const Eigen::MatrixXd>& normals,
                            const Eigen::Vector3d& center_of_mass,

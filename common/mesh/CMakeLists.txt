@@ -16,3 +16,6 @@ target_sources(gbc_common PRIVATE
   write_ply.cpp
   read_labeled_ply.cpp
 )
+# mesh_file_scan.cpp reads glTF's JSON to refuse what assimp cannot read safely.
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(gbc_common PRIVATE nlohmann_json::nlohmann_json)

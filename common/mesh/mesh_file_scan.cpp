@@ -9,6 +9,8 @@
 #include <sstream>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "mesh/mesh_intake_error.h"
 
 namespace gbc {
@@ -687,7 +689,27 @@ void scan_stl_ascii(const std::string& path, std::string_view bytes, const MeshF
   scan.faces = nf;
 }
 
-// ---------------------------------------------------------------- GLB
+// ---------------------------------------------------------------- glTF / GLB
+// assimp 5.2's glTF 2 importer dereferences a null face when the first index of a LINE_LOOP
+// primitive is out of range (found by tests/fuzz, regressions/mesh_glb/): refuse line loops
+// before assimp sees them. gbc ignores lines anyway. JSON that does not parse is left to assimp.
+void check_gltf_primitives(const std::string& path, std::string_view json_text) {
+  const nlohmann::json doc = nlohmann::json::parse(json_text.begin(), json_text.end(), nullptr, false);
+  if (!doc.is_object() || !doc.contains("meshes") || !doc["meshes"].is_array()) return;
+  const nlohmann::json& meshes = doc["meshes"];
+  for (size_t m = 0; m < meshes.size(); ++m) {
+    if (!meshes[m].is_object() || !meshes[m].contains("primitives") || !meshes[m]["primitives"].is_array()) continue;
+    const nlohmann::json& primitives = meshes[m]["primitives"];
+    for (size_t p = 0; p < primitives.size(); ++p) {
+      if (primitives[p].is_object() && primitives[p].contains("mode") && primitives[p]["mode"] == 2) {
+        fail(MeshErrorCode::kMalformed, path,
+             "its glTF mesh " + std::to_string(m) + " has a LINE_LOOP primitive (" + std::to_string(p) +
+                 ", mode 2), which gbc does not read (it reads triangles)");
+      }
+    }
+  }
+}
+
 void scan_glb(const std::string& path, std::string_view bytes, MeshFileScan& scan) {
   if (bytes.size() < 20) {
     fail(MeshErrorCode::kMalformed, path,
@@ -704,6 +726,7 @@ void scan_glb(const std::string& path, std::string_view bytes, MeshFileScan& sca
          "its GLB header declares " + std::to_string(length) + " bytes and a first chunk of " +
              std::to_string(chunk) + " bytes, but the file has " + std::to_string(bytes.size()));
   }
+  if (read_u32_le(bytes.data() + 16) == 0x4E4F534Au) check_gltf_primitives(path, bytes.substr(20, chunk));  // "JSON"
   scan.format = MeshFormat::kGlb;
   scan.declared_unit = LengthUnit::kMetre;
   scan.unit_statement = "glTF is in metres by specification";
@@ -797,6 +820,7 @@ MeshFileScan scan_mesh_file(const std::string& path, std::string_view bytes,
     return scan;
   }
   if (bytes[first] == '{' && (ext == "gltf" || bytes.find("\"asset\"") != std::string_view::npos)) {
+    check_gltf_primitives(path, bytes);
     scan.format = MeshFormat::kGltf;
     scan.declared_unit = LengthUnit::kMetre;
     scan.unit_statement = "glTF is in metres by specification";

@@ -35,7 +35,8 @@ struct MeshFileScan {
 /// but glTF/GLB a full pass over the data checking that numbers parse, coordinates are finite
 /// and face indices exist. Detection: PLY by "ply", GLB by "glTF", OFF by its keyword, binary
 /// STL by its exact size (or an .stl name), ASCII STL by "solid"+"facet", glTF by ".gltf" and
-/// a JSON object, OBJ by ".obj" or OBJ keywords on the first data line.
+/// a JSON object, OBJ by ".obj" or OBJ keywords on the first data line. glTF/GLB JSON is only
+/// checked for LINE_LOOP primitives, which assimp 5.2 may crash on (refused as kMalformed).
 ///
 /// @param path  used for the extension and in messages only.
 /// @param bytes the whole file.

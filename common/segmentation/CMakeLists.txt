@@ -5,6 +5,7 @@ target_sources(gbc_common PRIVATE
   region_merging.cpp
   segmentation_steps.cpp
   patch_features.cpp
+  taubin_smoothing.cpp
   chen_segmentation.cpp
   zhang_segmentation.cpp
   surface_closest_point.cpp

@@ -87,7 +87,7 @@ MeshSegmentation build_mesh_segmentation(const Eigen::Ref<const Eigen::MatrixXd>
 
 std::string to_json(const MeshSegmentation& s, double length_scale) {
   std::ostringstream out;
-  char buffer[256];
+  char buffer[512];
   const SegmentationDiagnostics& d = s.diagnostics;
   out << "{\"method\": \"" << d.method << "\", \"num_parts\": " << s.num_parts()
       << ", \"parts\": [";
@@ -118,11 +118,12 @@ std::string to_json(const MeshSegmentation& s, double length_scale) {
   out << buffer;
   std::snprintf(buffer, sizeof buffer,
                 "\"patch_radius\": %.9g, \"patch_samples\": %d, \"mean_patch_vertices\": %.6g, "
-                "\"incoherent_vertices\": %d, \"boundary_area_fraction\": %.6g, \"rings_narrowed\": %d, "
-                "\"noise_fallback\": %s, ",
+                "\"stopped_patches\": %d, \"boundary_area_fraction\": %.6g, \"rings_narrowed\": %d, "
+                "\"edge_spread\": %.6g, \"roughness\": %.6g, \"roughness_ratio\": %.6g, \"noisy\": %s, "
+                "\"denoise_iterations\": %d, ",
                 d.patch_radius * length_scale, d.patch_samples, d.mean_patch_vertices,
-                d.incoherent_vertices, d.boundary_area_fraction, d.rings_narrowed,
-                d.noise_fallback ? "true" : "false");
+                d.stopped_patches, d.boundary_area_fraction, d.rings_narrowed, d.edge_spread,
+                d.roughness, d.roughness_ratio, d.noisy ? "true" : "false", d.denoise_iterations);
   out << buffer;
   std::snprintf(buffer, sizeof buffer,
                 "\"regions_before_merging\": %d, \"regions_after_merging\": %d, \"merges\": %d, "

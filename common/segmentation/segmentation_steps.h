@@ -4,10 +4,13 @@
 // Not part of the public API.
 
 #include <Eigen/Core>
+#include <chrono>
+#include <string>
 #include <vector>
 
 #include "geometry/face_geometry.h"
 #include "geometry/vertex_adjacency.h"
+#include "segmentation/mesh_segmentation.h"
 
 namespace gbc {
 namespace segmentation_detail {
@@ -40,6 +43,33 @@ double median_absolute_deviation(const Eigen::Ref<const Eigen::VectorXd>& x);
 
 /// Barycentric cell areas from face areas (sum of A_f / 3 over the faces at the vertex), m^2.
 Eigen::VectorXd vertex_cell_areas(const VertexAdjacency& adjacency, const FaceGeometry& geometry);
+
+/// Ratio of the 90th to the 10th percentile of the (unique) edge lengths: about 2 on a uniform
+/// tessellation, tens on a CAD export whose fans of slivers meet fine fillets. 1 without
+/// edges; +inf if the 10th percentile is 0 and the 90th is not.
+double edge_length_spread(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const VertexAdjacency& adjacency);
+
+/// Median over the vertices with a star of |d_s| / r, d_s the one-ring concaveness (eq. 3.4)
+/// and r the one-ring radius: dimensionless roughness, the sagitta of the surface at the scale
+/// of an edge (r kappa / 2 on a smooth surface; the noise over r on a noisy one).
+double one_ring_roughness(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const VertexAdjacency& adjacency,
+                          const FaceGeometry& geometry);
+
+/// Throws std::invalid_argument "<who>: the mesh is empty (...)" when either array has no rows.
+void require_non_empty(const char* who, const Eigen::Ref<const Eigen::MatrixXd>& vertices,
+                       const Eigen::Ref<const Eigen::MatrixXi>& faces);
+
+/// The last step both methods share: regions under `min_part_area_fraction` of the area merge
+/// into their longest-boundary neighbour (none when 0), the result is built, and `d` gets the
+/// merge count, the part count and the merging and total times (from `merge_start`, `start`).
+MeshSegmentation merge_and_build(const Eigen::Ref<const Eigen::MatrixXd>& vertices,
+                                 const Eigen::Ref<const Eigen::MatrixXi>& faces,
+                                 const Eigen::Ref<const Eigen::VectorXd>& cell_area, const std::vector<int>& labels,
+                                 double min_part_area_fraction, SegmentationDiagnostics d,
+                                 std::chrono::steady_clock::time_point start);
+
+/// Seconds since `start` (steady clock).
+double seconds_since(std::chrono::steady_clock::time_point start);
 
 }  // namespace segmentation_detail
 }  // namespace gbc

@@ -11,17 +11,11 @@
 #include "geometry/face_geometry.h"
 #include "geometry/gaussian_curvature.h"
 #include "geometry/vertex_adjacency.h"
-#include "segmentation/region_merging.h"
 #include "segmentation/segmentation_steps.h"
 
 namespace gbc {
-namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-}  // namespace
+using segmentation_detail::seconds_since;
 
 MeshSegmentation segment_zhang(const Eigen::Ref<const Eigen::MatrixXd>& vertices,
                                const Eigen::Ref<const Eigen::MatrixXi>& faces,
@@ -39,11 +33,7 @@ MeshSegmentation segment_zhang(const Eigen::Ref<const Eigen::MatrixXd>& vertices
     throw std::invalid_argument("segment_zhang: boundary_dilation must be in [0, 16], got " +
                                 std::to_string(options.boundary_dilation));
   }
-  if (faces.rows() == 0 || vertices.rows() == 0) {
-    throw std::invalid_argument("segment_zhang: the mesh is empty (" +
-                                std::to_string(vertices.rows()) + " vertices, " +
-                                std::to_string(faces.rows()) + " faces)");
-  }
+  segmentation_detail::require_non_empty("segment_zhang", vertices, faces);
   const FaceGeometry geometry = compute_face_geometry(vertices, faces);  // validates the arrays
   const VertexAdjacency adjacency = build_vertex_adjacency(faces, static_cast<int>(vertices.rows()));
   const int n = adjacency.num_vertices();
@@ -101,19 +91,8 @@ MeshSegmentation segment_zhang(const Eigen::Ref<const Eigen::MatrixXd>& vertices
   d.regions_before_merging = regions + extra;
   d.seconds_regions = seconds_since(regions_start);
 
-  const auto merge_start = std::chrono::steady_clock::now();
-  Eigen::VectorXi region = Eigen::Map<const Eigen::VectorXi>(grown.data(), n);
-  if (options.min_part_area_fraction > 0.0) {
-    RegionMergingOptions merging;
-    merging.min_area_fraction = options.min_part_area_fraction;
-    d.merges = merge_small_regions(vertices, faces, curvature.vertex_area, region, merging).merges;
-  }
-  MeshSegmentation result = build_mesh_segmentation(vertices, faces, region);
-  d.regions_after_merging = result.num_parts();
-  d.seconds_merging = seconds_since(merge_start);
-  d.seconds_total = seconds_since(start);
-  result.diagnostics = d;
-  return result;
+  return segmentation_detail::merge_and_build(vertices, faces, curvature.vertex_area, grown,
+                                              options.min_part_area_fraction, d, start);
 }
 
 }  // namespace gbc

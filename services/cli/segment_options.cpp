@@ -8,11 +8,11 @@ void add_segment_options(CommandLine& cmd) {
   const ChenSegmentationOptions chen;
   cmd.add_option("--method", "chen|zhang", "segmentation method", "chen");
   cmd.add_option("--rings", "K", "chen: fixed k-ring neighbourhood; 0 chooses it by --neighbourhood", "0");
-  cmd.add_option("--neighbourhood", "RULE", "chen, when --rings is 0: density (k rings from #V) or patch (geodesic radius patch)", "density");
+  cmd.add_option("--neighbourhood", "RULE", "chen, when --rings is 0: auto (per mesh: rings on adaptive CAD tessellations, the radius patch on uniform or noisy meshes), density (k rings from #V) or patch (geodesic radius patch)", "auto");
   cmd.add_option("--radius", "FRACTION", "chen: patch radius as a fraction of sqrt(component area)",
                  std::to_string(chen.patch_radius_fraction));
-  cmd.add_option("--coherence", "C", "chen: concaveness is void where |sum A n| / sum A over the patch is below C",
-                 std::to_string(chen.min_coherence));
+  cmd.add_option("--coherence", "C", "chen: the radius patch stops growing before |sum A n| / sum A would fall below C",
+                 std::to_string(chen.patch_stop_coherence));
   cmd.add_option("--min-part", "FRACTION", "regions under this fraction of the area merge",
                  std::to_string(chen.min_part_area_fraction));
   cmd.add_option("--concave", "T", "chen: concaveness threshold, d_s over the ring radius",
@@ -20,7 +20,6 @@ void add_segment_options(CommandLine& cmd) {
   cmd.add_option("--curvature", "T", "hyperbolic threshold, -K times the squared ring radius",
                  std::to_string(chen.curvature_threshold));
   cmd.add_flag("--no-curvature", "chen: concaveness alone marks boundaries");
-  cmd.add_flag("--fit-curvature", "chen, patch: curvature from a quadric fit over the patch (robust to vertex noise) instead of the angle-deficit sum");
 }
 
 MeshSegmentation run_segmentation(const CommandLine& cmd, const Eigen::MatrixXd& vertices,
@@ -31,20 +30,21 @@ MeshSegmentation run_segmentation(const CommandLine& cmd, const Eigen::MatrixXd&
       ChenSegmentationOptions o;
       o.rings = static_cast<int>(cmd.integer_option("--rings"));
       o.patch_radius_fraction = cmd.number_option("--radius");
-      o.min_coherence = cmd.number_option("--coherence");
+      o.patch_stop_coherence = cmd.number_option("--coherence");
       o.min_part_area_fraction = cmd.number_option("--min-part");
       o.concaveness_threshold = cmd.number_option("--concave");
       o.curvature_threshold = cmd.number_option("--curvature");
       o.use_curvature = !cmd.flag("--no-curvature");
-      o.curvature_from_fit = cmd.flag("--fit-curvature");
       if (o.rings < 0) throw UsageError("--rings must be >= 0, got " + cmd.option("--rings"));
       const std::string rule = cmd.option("--neighbourhood");
-      if (rule == "density") {
+      if (rule == "auto") {
+        o.neighbourhood = ChenNeighbourhood::kAuto;
+      } else if (rule == "density") {
         o.neighbourhood = ChenNeighbourhood::kRingsFromDensity;
       } else if (rule == "patch") {
         o.neighbourhood = ChenNeighbourhood::kRadiusPatch;
       } else {
-        throw UsageError("--neighbourhood must be density or patch, got '" + rule + "'");
+        throw UsageError("--neighbourhood must be auto, density or patch, got '" + rule + "'");
       }
       return segment_chen(vertices, faces, o);
     }

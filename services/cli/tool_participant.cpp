@@ -7,6 +7,9 @@ namespace gbc::cli {
 void add_participant_options(CommandLine& cmd) {
   cmd.add_option("--domain", "N", "DDS domain id", "0");
   cmd.add_option("--qos", "FILE.xml", "endpoint QoS profiles", GBC_DEFAULT_QOS_FILE);
+  cmd.add_option("--secure", "DIR", "DDS Security with the files of deploy/security/make-identities.sh in DIR");
+  cmd.add_option("--identity", "NAME", "the identity in the --secure DIR (tools: all topics; controller: GraspResult)",
+                 "tools");
 }
 
 dds::ParticipantOptions participant_options(const CommandLine& cmd, const std::string& tool) {
@@ -16,6 +19,12 @@ dds::ParticipantOptions participant_options(const CommandLine& cmd, const std::s
   po.domain = static_cast<int>(domain);
   po.name = "gbc-" + tool + "-" + std::to_string(getpid());
   po.qos_file = cmd.option("--qos");
+  if (cmd.has_option("--secure")) {
+    if (cmd.option("--secure").empty()) throw UsageError("--secure needs a directory");
+    po.security = {cmd.option("--secure"), cmd.option("--identity")};
+  } else if (cmd.has_option("--identity")) {
+    throw UsageError("--identity " + cmd.option("--identity") + " needs --secure DIR");
+  }
   return po;
 }
 

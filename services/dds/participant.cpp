@@ -1,6 +1,8 @@
 #include "dds/participant.h"
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
+#include <fastdds/dds/log/StdoutErrConsumer.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
@@ -9,8 +11,10 @@
 #include <iostream>
 #include <mutex>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
+#include "dds/checked_pub_sub_type.h"
 #include "dds/endpoint_qos.h"
 #include "gbc/GraspResultPubSubTypes.h"
 #include "gbc/HandleChoicePubSubTypes.h"
@@ -41,6 +45,16 @@ bool load_qos_file(const std::string& path) {
   return true;
 }
 
+// Fast DDS logs to stdout by default, into the JSON a tool prints there (gbc submit --json); its
+// warnings and errors (the security plugins' above all) go to stderr instead, with gbc's own logs.
+void log_fastdds_to_stderr() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    fdds::Log::ClearConsumers();
+    fdds::Log::RegisterConsumer(std::unique_ptr<fdds::LogConsumer>(new fdds::StdoutErrConsumer()));
+  });
+}
+
 bool has_writer_profile(const std::string& name) {
   eprosima::fastrtps::PublisherAttributes attributes;
   return eprosima::fastrtps::xmlparser::XMLProfileManager::fillPublisherAttributes(name, attributes, false) ==
@@ -57,12 +71,12 @@ bool has_reader_profile(const std::string& name) {
 
 fdds::TypeSupport topic_type_support(Topic topic) {
   switch (topic) {
-    case Topic::kMeshRequest: return fdds::TypeSupport(new gbc::msg::MeshRequestPubSubType());
-    case Topic::kSegmentedMesh: return fdds::TypeSupport(new gbc::msg::SegmentedMeshPubSubType());
-    case Topic::kPartModels: return fdds::TypeSupport(new gbc::msg::PartModelsPubSubType());
-    case Topic::kHandleChoice: return fdds::TypeSupport(new gbc::msg::HandleChoicePubSubType());
-    case Topic::kGraspResult: return fdds::TypeSupport(new gbc::msg::GraspResultPubSubType());
-    case Topic::kServiceStatus: return fdds::TypeSupport(new gbc::msg::ServiceStatusPubSubType());
+    case Topic::kMeshRequest: return fdds::TypeSupport(new CheckedPubSubType<gbc::msg::MeshRequestPubSubType>());
+    case Topic::kSegmentedMesh: return fdds::TypeSupport(new CheckedPubSubType<gbc::msg::SegmentedMeshPubSubType>());
+    case Topic::kPartModels: return fdds::TypeSupport(new CheckedPubSubType<gbc::msg::PartModelsPubSubType>());
+    case Topic::kHandleChoice: return fdds::TypeSupport(new CheckedPubSubType<gbc::msg::HandleChoicePubSubType>());
+    case Topic::kGraspResult: return fdds::TypeSupport(new CheckedPubSubType<gbc::msg::GraspResultPubSubType>());
+    case Topic::kServiceStatus: return fdds::TypeSupport(new CheckedPubSubType<gbc::msg::ServiceStatusPubSubType>());
   }
   throw std::logic_error("topic_type_support: unknown topic");
 }
@@ -71,19 +85,44 @@ Participant::Participant(const ParticipantOptions& options) : domain_(options.do
   if (options.domain < 0 || options.domain > 232) {
     throw std::runtime_error("DDS domain must be in [0, 232], got " + std::to_string(options.domain));
   }
+  log_fastdds_to_stderr();
   fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
   factory->load_profiles();  // FASTRTPS_DEFAULT_PROFILES_FILE (or DEFAULT_FASTRTPS_PROFILES.xml) once
   if (!options.qos_file.empty()) have_profiles_ = load_qos_file(options.qos_file);
   fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
   if (!options.name.empty()) qos.name(options.name);
-  participant_ = factory->create_participant(options.domain, qos);
+  const bool secure = !options.security.dir.empty();
+  if (secure && !(options.security.stall_seconds > 0)) {
+    throw std::runtime_error("the DDS Security handshake stall time must be > 0 s, got " +
+                             std::to_string(options.security.stall_seconds));
+  }
+  if (secure) {
+    // Checks the files first: Fast DDS would only say that the participant was not created.
+    const eprosima::fastrtps::rtps::PropertyPolicy policy = security_properties(options.security, options.domain);
+    for (const auto& property : policy.properties()) qos.properties().properties().push_back(property);
+  }
+  // The watch takes no entity status (mask none): readers and writers keep their own listeners.
+  if (secure) watch_ = std::make_unique<HandshakeWatch>();
+  participant_ = factory->create_participant(options.domain, qos, watch_.get(), fdds::StatusMask::none());
+  if (participant_ == nullptr && secure) {
+    throw std::runtime_error("Fast DDS refused the DDS Security files of identity '" + options.security.identity +
+                             "' in " + options.security.dir + " on domain " + std::to_string(options.domain) +
+                             " (its error above says why)");
+  }
   if (participant_ == nullptr) {
     throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(options.domain) +
                              " (check FASTRTPS_DEFAULT_PROFILES_FILE)");
   }
+  if (watch_ != nullptr) {
+    std::ostringstream prefix;
+    prefix << participant_->guid().guidPrefix;
+    watch_->start_guard(prefix.str(), options.name.empty() ? "gbc" : options.name, std::chrono::steady_clock::now(),
+                        options.security);
+  }
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) {
+    if (watch_ != nullptr) watch_->stop_guard();
     participant_->delete_contained_entities();
     factory->delete_participant(participant_);
     throw std::runtime_error("cannot create a DDS publisher and subscriber");
@@ -91,6 +130,7 @@ Participant::Participant(const ParticipantOptions& options) : domain_(options.do
 }
 
 Participant::~Participant() {
+  if (watch_ != nullptr) watch_->stop_guard();  // no restart while the participant goes away
   if (participant_ != nullptr) {
     participant_->delete_contained_entities();
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);

@@ -9,8 +9,11 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <map>
+#include <memory>
 #include <string>
 
+#include "dds/handshake_watch.h"
+#include "dds/participant_security.h"
 #include "dds/topics.h"
 
 namespace gbc::dds {
@@ -27,6 +30,8 @@ struct ParticipantOptions {
   /// the code defaults of endpoint_qos.h. The participant's own profile (transports, lease)
   /// comes, as usual for Fast DDS, from FASTRTPS_DEFAULT_PROFILES_FILE (deploy/dds/local.xml).
   std::string qos_file = GBC_DEFAULT_QOS_FILE;
+  /// DDS Security (--secure DIR and the identity); empty dir: none (see participant_security.h).
+  SecurityOptions security;
 };
 
 /// One DDS domain participant of a gbc process with its publisher and subscriber, the gbc
@@ -69,11 +74,16 @@ class Participant {
   eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
   int domain() const { return domain_; }
 
+  /// The handshakes of a secured participant (who was announced, who authorized); nullptr
+  /// without --secure.
+  const HandshakeWatch* handshakes() const { return watch_.get(); }
+
  private:
   eprosima::fastdds::dds::Topic* topic(Topic topic);
 
   int domain_ = 0;
   bool have_profiles_ = false;
+  std::unique_ptr<HandshakeWatch> watch_;  // participant_'s listener; deleted after it (~Participant)
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

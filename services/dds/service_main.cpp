@@ -10,6 +10,18 @@ namespace gbc::dds {
 
 namespace {
 
+// The DDS Security identity of a stage: its subdirectory of the --secure directory.
+std::string stage_identity(gbc::msg::PipelineStage stage) {
+  switch (stage) {
+    case gbc::msg::STAGE_SEGMENT: return "segmenter";
+    case gbc::msg::STAGE_FIT: return "fitter";
+    case gbc::msg::STAGE_CLASSIFY: return "classifier";
+    case gbc::msg::STAGE_PLAN: return "planner";
+    default: break;
+  }
+  throw std::logic_error("stage_identity: not a service stage");
+}
+
 int positive(const cli::CommandLine& cmd, const std::string& name, long long min_value) {
   const long long v = cmd.integer_option(name);
   if (v < min_value || v > 1'000'000'000LL) {
@@ -39,6 +51,13 @@ std::optional<ServiceSetup> parse_service_command_line(const std::string& progra
   cmd.add_option("--warmup-ms", "T", "listen for peers this long before taking work", std::to_string(defaults.warmup_ms));
   cmd.add_option("--timeout-ms", "T", "timeout of requests that set none", std::to_string(defaults.default_timeout_ms));
   cmd.add_option("--max-pending", "N", "requests held at most", std::to_string(defaults.max_pending));
+  cmd.add_option("--secure", "DIR",
+                 "DDS Security with the files of deploy/security/make-identities.sh in DIR (ca.pem, governance.p7s "
+                 "and this stage's identity, DIR/<stage>/)");
+  cmd.add_option("--state-dir", "DIR",
+                 "keep this instance's journal in DIR (needs --instance): accepted requests (segmenter) and answered "
+                 "ids survive a restart; without it nothing is persisted");
+  cmd.add_flag("--state-fsync", "every journal commit waits for the disk (survives a power loss too; slower)");
   cmd.add_flag("--print-config", "print the effective library options as YAML and exit");
   std::vector<std::string> args(argv + 1, argv + argc);
   cmd.parse(args);
@@ -52,11 +71,25 @@ std::optional<ServiceSetup> parse_service_command_line(const std::string& progra
   if (setup.runtime.participant.domain > 232) throw cli::UsageError("--domain must be in [0, 232], got " + cmd.option("--domain"));
   if (cmd.has_option("--instance")) setup.runtime.instance = cmd.option("--instance");
   setup.runtime.participant.qos_file = cmd.option("--qos");
+  if (cmd.has_option("--secure")) {
+    if (cmd.option("--secure").empty()) throw cli::UsageError("--secure needs a directory");
+    setup.runtime.participant.security = {cmd.option("--secure"), stage_identity(stage), HandshakeStallAction::kRestartProcess};
+  }
   setup.runtime.heartbeat_period_ms = positive(cmd, "--heartbeat-ms", 10);
   setup.runtime.stale_after_ms = positive(cmd, "--stale-ms", 20);
   setup.runtime.warmup_ms = positive(cmd, "--warmup-ms", 0);
   setup.runtime.default_timeout_ms = positive(cmd, "--timeout-ms", 1);
   setup.runtime.max_pending = static_cast<std::size_t>(positive(cmd, "--max-pending", 1));
+  if (cmd.has_option("--state-dir")) {
+    setup.runtime.state_dir = cmd.option("--state-dir");
+    if (setup.runtime.state_dir.empty()) throw cli::UsageError("--state-dir needs a directory");
+    // The journal is found again by the instance name; the default name holds the process id.
+    if (!cmd.has_option("--instance")) {
+      throw cli::UsageError("--state-dir needs --instance NAME (a name that stays the same across restarts)");
+    }
+  }
+  setup.runtime.state_fsync = cmd.flag("--state-fsync");
+  if (setup.runtime.state_fsync && setup.runtime.state_dir.empty()) throw cli::UsageError("--state-fsync needs --state-dir");
   if (setup.runtime.stale_after_ms <= setup.runtime.heartbeat_period_ms) {
     throw cli::UsageError("--stale-ms (" + cmd.option("--stale-ms") + ") must exceed --heartbeat-ms (" +
                           cmd.option("--heartbeat-ms") + ")");

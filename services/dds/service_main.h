@@ -17,7 +17,7 @@ struct ServiceSetup {
 
 /// Parses the flags every service takes: --domain N, --instance NAME, --config FILE.yaml,
 /// --qos FILE.xml, --heartbeat-ms T, --stale-ms T, --warmup-ms T, --timeout-ms T,
-/// --max-pending N, --print-config, --help. The participant's transports come from the usual
+/// --max-pending N, --state-dir DIR, --state-fsync, --secure DIR, --print-config, --help. The participant's transports come from the usual
 /// Fast DDS variable FASTRTPS_DEFAULT_PROFILES_FILE (deploy/dds/local.xml for one host).
 /// @return the setup, or nullopt when --help or --print-config printed what was asked.
 /// @throws std::invalid_argument for a bad flag or value (main prints it with the usage).

@@ -28,8 +28,9 @@ struct StageStart {
 /// @param record   which record of the trace is this stage's (e.g. `[](auto& t) -> auto& { return t.fit(); }`).
 /// @param deadline_ns the request's wall-clock deadline (for unregistering when no result ever comes).
 /// @param unregister_on_result false for GraspResult (see track_written).
+/// @return whether the sample was written.
 template <class Sample>
-void publish_stage_output(StageRuntimeBase& rt, eprosima::fastdds::dds::DataWriter* writer, Sample& out,
+bool publish_stage_output(StageRuntimeBase& rt, eprosima::fastdds::dds::DataWriter* writer, Sample& out,
                           const std::function<gbc::msg::StageRecord&(gbc::msg::PipelineTrace&)>& record,
                           const StageStart& start, std::int64_t deadline_ns, bool unregister_on_result = true) {
   gbc::msg::PipelineTrace trace = out.trace();
@@ -46,7 +47,7 @@ void publish_stage_output(StageRuntimeBase& rt, eprosima::fastdds::dds::DataWrit
                               " writer refused the sample (resource limits full?); the request is lost";
     rt.count_outcome(false, error);
     log_line(rt.instance(), error);
-    return;
+    return false;
   }
   rt.track_written(
       id, rt.steady_deadline(deadline_ns),
@@ -59,6 +60,7 @@ void publish_stage_output(StageRuntimeBase& rt, eprosima::fastdds::dds::DataWrit
   const bool ok = out.status() == gbc::msg::STATUS_OK;
   rt.count_outcome(ok, out.message());
   if (!ok) log_line(rt.instance(), id + ": " + out.message());
+  return true;
 }
 
 }  // namespace gbc::dds

@@ -78,8 +78,25 @@ void serve(const dds::ServiceSetup& setup) {
       dds::log_line(rt.instance(), item.id + ": a peer answered first; result dropped");
       return;
     }
-    dds::publish_stage_output(rt, writer, out, [](msg::PipelineTrace& t) -> msg::StageRecord& { return t.plan(); },
-                              start, deadline, false);
+    // Ownership moved while this instance planned (a peer joined or came back): only the owner
+    // answers, so two planners that both started the request never both publish. The request is
+    // held again here and, should the owner lack it, adopted later (ShardedWork).
+    if (!item.adopted && !rt.work().owns(item.id)) {
+      dds::log_line(rt.instance(), item.id + ": now owned by " + rt.work().owner(item.id) + "; handed back unpublished");
+      item.release = true;  // its inputs (item.payload) are still whole
+      return;
+    }
+    // Journaled before the write, announced once delivered: every matched reader acknowledged
+    // it, or 100 ms passed (a slow or dead reader: the reliable protocol goes on repairing while
+    // this process lives). See StageRuntimeBase::journal_own_answer for why this order.
+    rt.journal_own_answer(item.id);
+    if (dds::publish_stage_output(rt, writer, out,
+                                  [](msg::PipelineTrace& t) -> msg::StageRecord& { return t.plan(); }, start, deadline,
+                                  false)) {
+      writer->wait_for_acknowledgments(&out, eprosima::fastrtps::rtps::c_InstanceHandle_Unknown,
+                                       eprosima::fastrtps::Duration_t(0, 100'000'000));
+      rt.answered_here(item.id);
+    }
   });
   rt.participant().delete_reader(mesh_reader);
   rt.participant().delete_reader(choice_reader);

@@ -1,4 +1,5 @@
 // gbc-segmenter: MeshRequest -> gbc's intake + part segmentation -> SegmentedMesh.
+#include "dds/recording.h"
 #include "dds/service_main.h"
 #include "dds/stage_output.h"
 #include "dds/stage_runtime.h"
@@ -14,13 +15,22 @@ namespace msg = gbc::msg;
 namespace services = gbc::services;
 using gbc::MeshLoadOptions;
 
+// The entry stage journals the requests it accepts (--state-dir) as their wire bytes.
+dds::JournalCodec<msg::MeshRequest> journal_codec() {
+  const fdds::TypeSupport type = dds::topic_type_support(dds::Topic::kMeshRequest);
+  return {[type](msg::MeshRequest& r) { return dds::serialize_sample(type, &r); },
+          [type](const std::vector<std::uint8_t>& bytes, msg::MeshRequest& r) {
+            return dds::deserialize_sample(type, bytes, &r);
+          }};
+}
+
 void serve(const dds::ServiceSetup& setup) {
-  dds::StageRuntime<msg::MeshRequest> rt(setup.runtime, [](const msg::MeshRequest&) { return true; });
+  dds::StageRuntime<msg::MeshRequest> rt(setup.runtime, [](const msg::MeshRequest&) { return true; }, journal_codec());
   fdds::DataWriter* writer = rt.participant().create_writer(dds::Topic::kSegmentedMesh);
   dds::TakingListener<msg::MeshRequest> listener([&rt](msg::MeshRequest&& r, const fdds::SampleInfo&) {
     const std::string id = r.request_id().to_string();
     const std::int64_t deadline = rt.deadline_ns(r.stamp_ns(), r.timeout_ms());
-    rt.offer(id, deadline, [&r](msg::MeshRequest& slot) { slot = std::move(r); });
+    rt.accept(id, deadline, std::move(r));
   });
   fdds::DataReader* reader = rt.participant().create_reader(dds::Topic::kMeshRequest, &listener);
   dds::log_line(rt.instance(), "serving " + std::string(dds::topic_name(dds::Topic::kMeshRequest)) + " on domain " +

@@ -14,16 +14,15 @@ namespace gbc::test {
 
 inline void expect_equal(const ChenSegmentationOptions& a, const ChenSegmentationOptions& b) {
   EXPECT_EQ(a.neighbourhood, b.neighbourhood);
-  EXPECT_EQ(a.patch_radius_fraction, b.patch_radius_fraction);
-  EXPECT_EQ(a.min_coherence, b.min_coherence);
-  EXPECT_EQ(a.saddle_balance, b.saddle_balance);
-  EXPECT_EQ(a.curvature_from_fit, b.curvature_from_fit);
   EXPECT_EQ(a.rings, b.rings);
-  EXPECT_EQ(a.max_boundary_fraction, b.max_boundary_fraction);
-  EXPECT_EQ(a.noise_fallback, b.noise_fallback);
-  EXPECT_EQ(a.fallback_max_boundary_ratio, b.fallback_max_boundary_ratio);
+  EXPECT_EQ(a.adaptive_edge_spread, b.adaptive_edge_spread);
   EXPECT_EQ(a.max_rings, b.max_rings);
-  EXPECT_EQ(a.noise_spread_limit, b.noise_spread_limit);
+  EXPECT_EQ(a.max_boundary_fraction, b.max_boundary_fraction);
+  EXPECT_EQ(a.patch_radius_fraction, b.patch_radius_fraction);
+  EXPECT_EQ(a.patch_stop_coherence, b.patch_stop_coherence);
+  EXPECT_EQ(a.noise_roughness_ratio, b.noise_roughness_ratio);
+  EXPECT_EQ(a.denoise_iterations, b.denoise_iterations);
+  EXPECT_EQ(a.saddle_balance, b.saddle_balance);
   EXPECT_EQ(a.concaveness_threshold, b.concaveness_threshold);
   EXPECT_EQ(a.curvature_threshold, b.curvature_threshold);
   EXPECT_EQ(a.use_curvature, b.use_curvature);
@@ -82,6 +81,7 @@ inline void expect_equal(const GraspPlannerOptions& a, const GraspPlannerOptions
   EXPECT_EQ(a.hull.rank_tolerance, b.hull.rank_tolerance);
   EXPECT_EQ(a.hull.tolerance, b.hull.tolerance);
   EXPECT_EQ(a.quality_threshold, b.quality_threshold);
+  EXPECT_EQ(a.redraw_closed_first, b.redraw_closed_first);
   EXPECT_EQ(a.alpha, b.alpha);
   EXPECT_EQ(a.nmax, b.nmax);
   EXPECT_EQ(a.best_of, b.best_of);

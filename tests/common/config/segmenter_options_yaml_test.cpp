@@ -35,16 +35,15 @@ TEST(SegmenterOptionsYaml, ReadsEveryField) {
 method: zhang
 chen:
   neighbourhood: radius_patch
-  patch_radius_fraction: 0.1
-  min_coherence: 0.4
-  saddle_balance: 0.5
-  curvature_from_fit: true
   rings: 3
-  max_boundary_fraction: 0.6
-  noise_fallback: false
-  fallback_max_boundary_ratio: 0.5
+  adaptive_edge_spread: 4
   max_rings: 4
-  noise_spread_limit: 0.25
+  max_boundary_fraction: 0.6
+  patch_radius_fraction: 0.1
+  patch_stop_coherence: 0.4
+  noise_roughness_ratio: 0.4
+  denoise_iterations: 0
+  saddle_balance: 0.7
   concaveness_threshold: 0.03
   curvature_threshold: 0.07
   use_curvature: false
@@ -58,16 +57,15 @@ zhang:
   SegmenterOptions e;
   e.method = SegmentationMethod::kZhang;
   e.chen.neighbourhood = ChenNeighbourhood::kRadiusPatch;
-  e.chen.patch_radius_fraction = 0.1;
-  e.chen.min_coherence = 0.4;
-  e.chen.saddle_balance = 0.5;
-  e.chen.curvature_from_fit = true;
   e.chen.rings = 3;
-  e.chen.max_boundary_fraction = 0.6;
-  e.chen.noise_fallback = false;
-  e.chen.fallback_max_boundary_ratio = 0.5;
+  e.chen.adaptive_edge_spread = 4.0;
   e.chen.max_rings = 4;
-  e.chen.noise_spread_limit = 0.25;
+  e.chen.max_boundary_fraction = 0.6;
+  e.chen.patch_radius_fraction = 0.1;
+  e.chen.patch_stop_coherence = 0.4;
+  e.chen.noise_roughness_ratio = 0.4;
+  e.chen.denoise_iterations = 0;
+  e.chen.saddle_balance = 0.7;
   e.chen.concaveness_threshold = 0.03;
   e.chen.curvature_threshold = 0.07;
   e.chen.use_curvature = false;
@@ -84,9 +82,9 @@ zhang:
 
 TEST(SegmenterOptionsYaml, UnknownKeyNamesKeySectionAndValidKeys) {
   EXPECT_EQ(load_error("chen: {ringz: 2}"),
-            "unknown key 'ringz' in section segmenter.chen; valid keys: neighbourhood, patch_radius_fraction, "
-            "min_coherence, saddle_balance, curvature_from_fit, rings, max_boundary_fraction, noise_fallback, "
-            "fallback_max_boundary_ratio, max_rings, noise_spread_limit, concaveness_threshold, curvature_threshold, "
+            "unknown key 'ringz' in section segmenter.chen; valid keys: neighbourhood, rings, adaptive_edge_spread, "
+            "max_rings, max_boundary_fraction, patch_radius_fraction, patch_stop_coherence, "
+            "noise_roughness_ratio, denoise_iterations, saddle_balance, concaveness_threshold, curvature_threshold, "
             "use_curvature, min_part_area_fraction, threads");
   EXPECT_EQ(load_error("metod: zhang"), "unknown key 'metod' in section segmenter; valid keys: method, chen, zhang");
   EXPECT_EQ(load_error("zhang: {dilation: 1}"),
@@ -98,13 +96,14 @@ TEST(SegmenterOptionsYaml, WrongTypeNamesKeyAndValue) {
   EXPECT_EQ(load_error("chen: {rings: two}"), "segmenter.chen.rings must be an integer in [0, 64], got two");
   EXPECT_EQ(load_error("chen: {rings: 1.5}"), "segmenter.chen.rings must be an integer in [0, 64], got 1.5");
   EXPECT_EQ(load_error("chen: {use_curvature: maybe}"), "segmenter.chen.use_curvature must be true or false, got maybe");
-  EXPECT_EQ(load_error("chen: {min_coherence: [1]}"), "segmenter.chen.min_coherence must be a number in [0, 1], got [1]");
+  EXPECT_EQ(load_error("chen: {patch_stop_coherence: [1]}"),
+            "segmenter.chen.patch_stop_coherence must be a number in [0, 1], got [1]");
   EXPECT_EQ(load_error("chen: {concaveness_threshold: }"),
             "segmenter.chen.concaveness_threshold must be a finite number >= 0, got null");
   EXPECT_EQ(load_error("chen: [1, 2]"), "segmenter.chen must be a map of `key: value` options, got [1, 2]");
   EXPECT_EQ(load_error("method: watershed"), "segmenter.method must be one of chen, zhang, none, got watershed");
   EXPECT_EQ(load_error("chen: {neighbourhood: density}"),
-            "segmenter.chen.neighbourhood must be one of rings_from_density, radius_patch, got density");
+            "segmenter.chen.neighbourhood must be one of auto, rings_from_density, radius_patch, got density");
 }
 
 TEST(SegmenterOptionsYaml, OutOfRangeNamesKeyAndValue) {
@@ -113,6 +112,12 @@ TEST(SegmenterOptionsYaml, OutOfRangeNamesKeyAndValue) {
   EXPECT_EQ(load_error("chen: {patch_radius_fraction: 0}"),
             "segmenter.chen.patch_radius_fraction must be a number in (0, 1], got 0");
   EXPECT_EQ(load_error("chen: {max_rings: 0}"), "segmenter.chen.max_rings must be an integer in [1, 64], got 0");
+  EXPECT_EQ(load_error("chen: {adaptive_edge_spread: 0.5}"),
+            "segmenter.chen.adaptive_edge_spread must be a finite number >= 1, got 0.5");
+  EXPECT_EQ(load_error("chen: {denoise_iterations: 1001}"),
+            "segmenter.chen.denoise_iterations must be an integer in [0, 1000], got 1001");
+  EXPECT_EQ(load_error("chen: {noise_roughness_ratio: 0}"),
+            "segmenter.chen.noise_roughness_ratio must be a number in (0, 1], got 0");
   EXPECT_EQ(load_error("chen: {threads: -1}"), "segmenter.chen.threads must be an integer >= 0, got -1");
   EXPECT_EQ(load_error("chen: {curvature_threshold: .nan}"),
             "segmenter.chen.curvature_threshold must be a finite number >= 0, got .nan");

@@ -98,7 +98,7 @@ TEST(StageConfigYaml, DescribeReadsBackAsTheSameOptions) {
   expect_equal(parse_stage_config(describe(StageConfig{})), StageConfig{});
   StageConfig c;
   c.segmenter.method = SegmentationMethod::kZhang;
-  c.segmenter.chen.fallback_max_boundary_ratio = 0.123456789012345678;
+  c.segmenter.chen.patch_stop_coherence = 0.123456789012345678;
   c.segmenter.zhang.boundary_dilation = 3;
   c.fitter.loss = RobustLoss::kHuber;
   c.fitter.min_absolute_gain = 1.0 / 3.0;

@@ -111,5 +111,28 @@ TEST(NewForceClosureTest, NeverAcceptsWhatTheLpRejects) {
   EXPECT_GE(agree, total - total / 1000);
 }
 
+// The facet search that re-draws force-closure first fingers (redraw_closed_first) agrees with
+// the exact LP on random 3-finger locations of the sphere, closed and not.
+TEST(NewForceClosureTest, FirstFingersClosureAgreesWithTheLp) {
+  const Sphere& s = sphere();
+  std::mt19937_64 rng(23);
+  std::uniform_int_distribution<int> pick(0, static_cast<int>(s.positions.rows()) - 1);
+  NewForceClosureTest test;
+  int closed = 0, open = 0;
+  for (int draw = 0; draw < 400; ++draw) {
+    const int a = pick(rng), b = pick(rng), c = pick(rng);
+    if (a == b || b == c || a == c) continue;
+    WrenchMatrix first(6, 9);
+    first << s.edges.middleCols(3 * a, 3), s.edges.middleCols(3 * b, 3), s.edges.middleCols(3 * c, 3);
+    test.reset(first);
+    if (!test.has_bases()) continue;
+    const bool lp = lp_force_closure(first).force_closure;
+    EXPECT_EQ(test.first_fingers_closure(), lp) << a << " " << b << " " << c;
+    (lp ? closed : open) += 1;
+  }
+  EXPECT_GT(closed, 50);  // about a third of the draws on the sphere
+  EXPECT_GT(open, 50);
+}
+
 }  // namespace
 }  // namespace gbc

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "grasp/force_closure_certificate.h"
 #include "grasp/grasp_random.h"
+#include "grasp/hull_force_closure.h"
 #include "mesh/mass_properties.h"
 #include "mesh/vertex_normals.h"
 #include "shapes/named_objects.h"
@@ -142,6 +144,53 @@ TEST(GraspPlannerTest, MugHandleGivesACertifiedSpacedGraspOnTheHandle) {
   const CertificateCheck check = verify_certificate(r.contacts, c.com, o.wrenches, r.certificate);
   EXPECT_TRUE(check.valid) << check.reason;
   EXPECT_GT(r.ferrari_canny, 0.0);
+}
+
+// A 1 cm sphere in metres without a torque length: torques are ~5e-3 of the forces and the plain
+// Hadamard ratio of the certificate's basis falls below the 1e-6 rank threshold, which an absolute
+// threshold would have refused for every basis. The rank test is relative, so the planner finds a
+// certified grasp, and the same one as on the sphere in millimetres (acceptance is unit-free).
+TEST(GraspPlannerTest, SmallObjectInMetresWithoutTorqueScaleStillPlans) {
+  const TriangleMesh small = make_uv_sphere(0.01, 20, 40);
+  const Eigen::MatrixXd normals = compute_vertex_normals(small.vertices(), small.faces());
+  GraspPlannerOptions o;
+  o.seed = 3;
+  const GraspPlanResult metres = plan_grasp(small.vertices(), normals, Eigen::Vector3d::Zero(), o);
+  ASSERT_EQ(metres.status, GraspStatus::kForceClosure) << metres.why;
+  const CertificateCheck check = verify_certificate(metres.contacts, Eigen::Vector3d::Zero(), o.wrenches, metres.certificate);
+  EXPECT_TRUE(check.valid) << check.reason;
+  EXPECT_LT(check.hadamard_ratio, 1e-6);
+  const GraspPlanResult millimetres = plan_grasp(1000.0 * small.vertices(), normals, Eigen::Vector3d::Zero(), o);
+  ASSERT_EQ(millimetres.status, GraspStatus::kForceClosure) << millimetres.why;
+  EXPECT_EQ(metres.candidate_indices, millimetres.candidate_indices);
+}
+
+// By default the first n-1 fingers are re-drawn when they are force closure on their own (the
+// thesis' "not in force-closure"): no returned grasp has such first fingers, for either method.
+TEST(GraspPlannerTest, FirstFingersAreNotForceClosureByDefault) {
+  const Candidates c = sphere_candidates();
+  WrenchOptions w;
+  w.torque_length = c.length;
+  const GraspCandidates candidates(c.positions, c.normals, c.com, w);
+  std::int64_t redrawn = 0;
+  for (const ForceClosureMethod method : {ForceClosureMethod::kNew, ForceClosureMethod::kClassic}) {
+    for (const bool best_only : {false, true}) {
+      for (std::uint64_t seed = 1; seed <= 15; ++seed) {
+        GraspPlannerOptions o;
+        o.wrenches = w;
+        o.method = method;
+        o.new_test.best_basis_only = best_only;
+        o.seed = seed;
+        const GraspPlanResult r = plan_grasp(candidates, o);
+        ASSERT_EQ(r.status, GraspStatus::kForceClosure) << r.why;
+        WrenchMatrix first(6, 9);
+        for (int k = 0; k < 3; ++k) first.middleCols(3 * k, 3) = candidates.edge_wrenches().middleCols(3 * r.candidate_indices[static_cast<std::size_t>(k)], 3);
+        EXPECT_FALSE(hull_force_closure(first).force_closure) << "seed " << seed;
+        redrawn += r.rejected_closed;
+      }
+    }
+  }
+  EXPECT_GT(redrawn, 0);  // the sphere has closed first fingers: the option did something
 }
 
 TEST(GraspPlannerTest, FewerCandidatesThanFingersIsAStatus) {

@@ -65,8 +65,8 @@ int main(int argc, char** argv) {
     else dirs.push_back(a);
   }
   for (const std::string& dir : dirs) {
-    std::printf("%s\n  %-18s %7s | %-28s | %-28s | %8s\n", dir.c_str(), "mesh", "faces",
-                "gbc chen: parts RI GCE s", "CGAL SDF: parts RI GCE s", "CGAL/gbc");
+    std::printf("%s\n  %-18s %7s %5s | %-36s | %-36s | %8s\n", dir.c_str(), "mesh", "faces", "truth",
+                "gbc chen: parts >2% RI GCE s", "CGAL SDF: parts >2% RI GCE s", "CGAL/gbc");
     double sum[2] = {0, 0}, time_sum[2] = {0, 0};
     int counted = 0;
     for (const gbc::SegmentationCase& c : gbc::find_segmentation_cases(dir)) {
@@ -79,9 +79,10 @@ int main(int argc, char** argv) {
       const double t_gbc = now() - t;
       const gbc::CaseScores ours = gbc::score_segmentation_case(c, v, f, s.face_labels, unit);
       if (max_faces >= 0 && f.rows() > max_faces) {
-        std::printf("  %-18s %7d | %5d %7.3f %6.3f %7.3f | %-28s |\n", c.name.c_str(),
-                    static_cast<int>(f.rows()), ours.parts, ours.scores.rand_index,
-                    ours.scores.global_consistency_error, t_gbc, "skipped (--max-faces)");
+        std::printf("  %-18s %7d %5d | %5d %4d %7.3f %6.3f %7.3f | %-36s |\n", c.name.c_str(),
+                    static_cast<int>(f.rows()), ours.truth_parts_over_2_percent, ours.parts,
+                    ours.parts_over_2_percent, ours.scores.rand_index, ours.scores.global_consistency_error, t_gbc,
+                    "skipped (--max-faces)");
         continue;
       }
       int refused = 0;
@@ -89,11 +90,12 @@ int main(int argc, char** argv) {
       const Eigen::VectorXi peer = cgal_sdf_segments(v, f, refused);
       const double t_cgal = now() - t;
       const gbc::CaseScores theirs = gbc::score_segmentation_case(c, v, f, peer, unit);
-      std::printf("  %-18s %7d | %5d %7.3f %6.3f %7.3f | %5d %7.3f %6.3f %7.2f | %8.0f%s\n",
-                  c.name.c_str(), static_cast<int>(f.rows()), ours.parts, ours.scores.rand_index,
-                  ours.scores.global_consistency_error, t_gbc, theirs.parts,
-                  theirs.scores.rand_index, theirs.scores.global_consistency_error, t_cgal,
-                  t_cgal / t_gbc, refused ? " (CGAL refused faces)" : "");
+      std::printf("  %-18s %7d %5d | %5d %4d %7.3f %6.3f %7.3f | %5d %4d %7.3f %6.3f %7.2f | %8.0f%s\n",
+                  c.name.c_str(), static_cast<int>(f.rows()), ours.truth_parts_over_2_percent, ours.parts,
+                  ours.parts_over_2_percent, ours.scores.rand_index, ours.scores.global_consistency_error, t_gbc,
+                  theirs.parts, theirs.parts_over_2_percent, theirs.scores.rand_index,
+                  theirs.scores.global_consistency_error, t_cgal, t_cgal / t_gbc,
+                  refused ? " (CGAL refused faces)" : "");
       std::fflush(stdout);
       sum[0] += ours.scores.rand_index;
       sum[1] += theirs.scores.rand_index;
@@ -102,9 +104,11 @@ int main(int argc, char** argv) {
       ++counted;
     }
     if (counted) {
-      std::printf("  %-18s %7s | %5s %7.3f %6s %7.3f | %5s %7.3f %6s %7.2f | %8.0f\n", "mean", "", "",
-                  sum[0] / counted, "", time_sum[0] / counted, "", sum[1] / counted, "",
+      std::printf("  %-18s %7s %5s | %5s %4s %7.3f %6s %7.3f | %5s %4s %7.3f %6s %7.2f | %8.0f\n", "mean", "", "",
+                  "", "", sum[0] / counted, "", time_sum[0] / counted, "", "", sum[1] / counted, "",
                   time_sum[1] / counted, time_sum[1] / time_sum[0]);
+      std::printf("  %-18s %7s %5s | %5s %4s %7.3f %6s %7s | %5s %4s %7.3f %6s %7s |\n", "mean 1-RI", "", "", "",
+                  "", 1.0 - sum[0] / counted, "", "", "", "", 1.0 - sum[1] / counted, "", "");
     }
   }
   return 0;

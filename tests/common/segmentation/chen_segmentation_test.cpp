@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <set>
 #include <string>
 
@@ -53,29 +54,52 @@ TEST(ChenSegmentation, UnchangedUnderRotationAndScaling) {
   }
 }
 
+double mean_edge_length(const Eigen::MatrixXd& v, const Eigen::MatrixXi& f) {
+  double sum = 0.0;
+  for (int i = 0; i < f.rows(); ++i) {
+    for (int k = 0; k < 3; ++k) sum += (v.row(f(i, k)) - v.row(f(i, (k + 1) % 3))).norm();
+  }
+  return sum / (3.0 * static_cast<double>(f.rows()));
+}
+
+// The object remeshed to about `factor` times its default vertex count. target_vertices alone does
+// not coarsen objects with thin parts (the mesher keeps min_cells_across cells across the thinnest
+// part: the mug, screwdriver, spoon, pan and wine glass came back at their default resolution), so
+// the cell size is set, corrected twice at most from the count it gave (count ~ 1 / cell^2).
+SyntheticObject remeshed(const std::string& name, double factor, int base_vertices, double base_edge) {
+  const double target = factor * base_vertices;
+  SyntheticObjectOptions options;
+  options.cell_size = base_edge / std::sqrt(factor);
+  SyntheticObject o = make_named_object(name, options);
+  for (int i = 0; i < 2 && std::abs(o.mesh.num_vertices() / target - 1.0) > 0.1; ++i) {
+    options.cell_size *= std::sqrt(o.mesh.num_vertices() / target);
+    o = make_named_object(name, options);
+  }
+  return o;
+}
+
 TEST(ChenSegmentation, UnchangedAtHalfAndDoubleResolution) {
   for (const std::string& name : list_named_objects()) {
     if (name == "sphere_762") continue;  // fixed UV sphere: resolution options do not apply
-    const int base = make_named_object(name).mesh.num_vertices();
+    const SyntheticObject base = make_named_object(name);
+    const int n = base.mesh.num_vertices();
+    const double edge = mean_edge_length(base.mesh.vertices(), base.mesh.faces());
     for (double factor : {0.5, 2.0}) {
-      SyntheticObjectOptions options;
-      options.target_vertices = static_cast<int>(factor * base);
-      const SyntheticObject o = make_named_object(name, options);
-      expect_ground_truth(name + " x" + std::to_string(factor) + " resolution", o.mesh.vertices(),
-                          o.mesh.faces(), o);
+      const SyntheticObject o = remeshed(name, factor, n, edge);
+      const std::string what = name + " x" + std::to_string(factor) + " resolution";
+      ASSERT_NEAR(o.mesh.num_vertices(), factor * n, 0.15 * factor * n) << what << ": not remeshed";
+      expect_ground_truth(what, o.mesh.vertices(), o.mesh.faces(), o);
     }
   }
 }
 
-// Issue 3 asks for the same parts under 0.5 % Gaussian noise. Read as sigma = 0.5 % of the
-// bounding-box diagonal along the normals (0.6-1.5 mm here, a third to half an edge length),
-// it holds only in part: the rings shatter into 20-27 parts; the noise fallback (radius patch,
-// quadric-fit curvature) restores 7 of the 11 objects, which ones depending on the draw: with
-// this seed (11) the hammer, screwdriver, spoon and pan still fail, with segmentation_bench's
-// (7) the 2,500-vertex spheres and the wine glass lose a junction and the thin screwdriver and
-// spoon over-segment (7, 27 parts); segmentation_bench
-// --noise-only prints the table. Disabled rather than loosened; see the closing note of issue 3.
-TEST(ChenSegmentation, DISABLED_UnchangedUnderHalfPercentNoise) {
+// Issue 3 asks for the same parts under 0.5 % Gaussian noise, read as sigma = 0.5 % of the
+// bounding-box diagonal along the normals (0.6-1.5 mm here, a third to half an edge length).
+// The noise test fires on every object but the coarse UV sphere (whose own curvature dominates
+// its roughness: one part either way), which are Taubin-smoothed before the radius patch.
+// Seed 11 as drawn here; segmentation_bench --noise-only --seeds 10 prints the table over ten
+// other draws (110 of 110 held when last measured).
+TEST(ChenSegmentation, UnchangedUnderHalfPercentNoise) {
   for (const std::string& name : list_named_objects()) {
     const SyntheticObject o = make_named_object(name);
     const Eigen::MatrixXd noisy = add_gaussian_noise(
@@ -84,42 +108,103 @@ TEST(ChenSegmentation, DISABLED_UnchangedUnderHalfPercentNoise) {
   }
 }
 
-TEST(ChenSegmentation, NoisyMugFallsBackToTheRadiusPatchAndKeepsItsParts) {
+TEST(ChenSegmentation, NoisyMugIsSmoothedBeforeItsFeatures) {
   const SyntheticObject o = make_named_object("mug");
   const Eigen::MatrixXd noisy = add_gaussian_noise(
       o.mesh.vertices(), o.mesh.faces(), 0.005 * diagonal(o.mesh.vertices()), NoiseDirection::kNormal, 11);
   const MeshSegmentation s = segment_chen(noisy, o.mesh.faces());
-  EXPECT_TRUE(s.diagnostics.noise_fallback);
-  EXPECT_GT(s.diagnostics.patch_radius, 0.0);
+  EXPECT_TRUE(s.diagnostics.noisy);
+  EXPECT_LT(s.diagnostics.roughness_ratio, ChenSegmentationOptions().noise_roughness_ratio);
+  EXPECT_EQ(s.diagnostics.denoise_iterations, ChenSegmentationOptions().denoise_iterations);
+  EXPECT_EQ(s.diagnostics.rings, 0);
   EXPECT_EQ(s.num_parts(), 2);
   EXPECT_GE(rand_index(s.vertex_labels, o.vertex_labels), 0.95);
-  // Without the fallback the one-ring leaves most of the surface boundary and shatters.
-  ChenSegmentationOptions rings_only;
-  rings_only.noise_fallback = false;
-  const MeshSegmentation r = segment_chen(noisy, o.mesh.faces(), rings_only);
-  EXPECT_GT(r.diagnostics.boundary_area_fraction, rings_only.max_boundary_fraction);
+  // Unsmoothed, the same patch sees noise as concavities and saddles everywhere and shatters.
+  ChenSegmentationOptions raw;
+  raw.denoise_iterations = 0;
+  const MeshSegmentation r = segment_chen(noisy, o.mesh.faces(), raw);
+  EXPECT_FALSE(r.diagnostics.noisy);
+  EXPECT_GT(r.diagnostics.boundary_area_fraction, 0.3);
   EXPECT_GT(r.num_parts(), 2);
+  // The clean mug is not taken for noisy: smoothing barely changes its roughness.
+  const MeshSegmentation c = segment_chen(o.mesh.vertices(), o.mesh.faces());
+  EXPECT_FALSE(c.diagnostics.noisy);
+  EXPECT_GT(c.diagnostics.roughness_ratio, 0.9);
 }
 
-TEST(ChenSegmentation, RadiusPatchGivesEverySyntheticObjectItsParts) {
+TEST(ChenSegmentation, RingsFromDensityGiveEverySyntheticObjectItsParts) {
   ChenSegmentationOptions options;
-  options.neighbourhood = ChenNeighbourhood::kRadiusPatch;
+  options.neighbourhood = ChenNeighbourhood::kRingsFromDensity;
   for (const std::string& name : list_named_objects()) {
     const SyntheticObject o = make_named_object(name);
     const MeshSegmentation s = segment_chen(o.mesh.vertices(), o.mesh.faces(), options);
-    EXPECT_EQ(s.diagnostics.rings, 0) << name;
+    EXPECT_EQ(s.diagnostics.rings, ring_count_for_density(o.mesh.num_vertices())) << name;
     EXPECT_EQ(s.num_parts(), static_cast<int>(o.part_names.size())) << name;
     EXPECT_GE(rand_index(s.vertex_labels, o.vertex_labels), 0.95) << name;
   }
 }
 
-TEST(ChenSegmentation, CleanObjectsKeepTheDensityRings) {
+// The synthetic objects are uniform tessellations (edge spread about 2): the automatic rule
+// takes the radius patch; the thesis' density rule gives the 19k-vertex spheres 2 rings.
+TEST(ChenSegmentation, UniformMeshesTakeTheRadiusPatch) {
   const SyntheticObject o = make_named_object("three_spheres_19000");
   const MeshSegmentation s = segment_chen(o.mesh.vertices(), o.mesh.faces());
-  EXPECT_EQ(s.diagnostics.rings, 2);
-  EXPECT_EQ(s.diagnostics.rings_narrowed, 0);
-  EXPECT_FALSE(s.diagnostics.noise_fallback);
+  EXPECT_EQ(s.diagnostics.rings, 0);
+  EXPECT_FALSE(s.diagnostics.noisy);
+  EXPECT_GT(s.diagnostics.edge_spread, 1.0);
+  EXPECT_LT(s.diagnostics.edge_spread, ChenSegmentationOptions().adaptive_edge_spread);
+  EXPECT_GT(s.diagnostics.patch_radius, 0.0);
   EXPECT_LT(s.diagnostics.boundary_area_fraction, 0.5);
+  ChenSegmentationOptions density;
+  density.neighbourhood = ChenNeighbourhood::kRingsFromDensity;
+  const MeshSegmentation r = segment_chen(o.mesh.vertices(), o.mesh.faces(), density);
+  EXPECT_EQ(r.diagnostics.rings, 2);
+  EXPECT_EQ(r.diagnostics.rings_narrowed, 0);
+  EXPECT_EQ(r.num_parts(), 3);
+}
+
+// A CAD-like tessellation: a bent sheet of two flat faces meeting at a concave fold, each face
+// one fan of long slivers from a corner, beside a fine strip along the fold (edge spread > 6).
+// The automatic rule takes the rings; the fold separates the two faces.
+TEST(ChenSegmentation, AdaptiveTessellationTakesTheRings) {
+  // A closed box-like solid would be more CAD-like; an open L-shaped sheet keeps it small.
+  const int strip = 40;  // fine vertices along the fold
+  std::vector<Eigen::RowVector3d> points;
+  std::vector<Eigen::RowVector3i> triangles;
+  // Fold along x in [0, 1] at y = z = 0; face A in the plane z = 0 (y in [0, 1]), face B rising
+  // in the plane y = 0 (z in [0, 1]) and bent towards +y: concave seen from +y +z.
+  for (int i = 0; i <= strip; ++i) points.emplace_back(static_cast<double>(i) / strip, 0.0, 0.0);
+  for (int i = 0; i <= strip; ++i) points.emplace_back(static_cast<double>(i) / strip, 0.01, 0.0);
+  for (int i = 0; i <= strip; ++i) points.emplace_back(static_cast<double>(i) / strip, 0.0, 0.01);
+  const int far_a = static_cast<int>(points.size());
+  points.emplace_back(0.0, 1.0, 0.0);
+  points.emplace_back(1.0, 1.0, 0.0);
+  const int far_b = static_cast<int>(points.size());
+  points.emplace_back(0.0, 0.0, 1.0);
+  points.emplace_back(1.0, 0.0, 1.0);
+  auto row = [&](int r, int i) { return r * (strip + 1) + i; };
+  for (int i = 0; i < strip; ++i) {
+    // fine strips on both sides of the fold (row 0 is the fold line)
+    triangles.emplace_back(row(0, i), row(0, i + 1), row(1, i + 1));
+    triangles.emplace_back(row(0, i), row(1, i + 1), row(1, i));
+    triangles.emplace_back(row(0, i), row(2, i), row(2, i + 1));
+    triangles.emplace_back(row(0, i), row(2, i + 1), row(0, i + 1));
+    // fans of slivers to the far edges
+    triangles.emplace_back(row(1, i), row(1, i + 1), far_a + (i < strip / 2 ? 0 : 1));
+    triangles.emplace_back(row(2, i + 1), row(2, i), far_b + (i < strip / 2 ? 0 : 1));
+  }
+  triangles.emplace_back(row(1, strip / 2), far_a + 1, far_a);
+  triangles.emplace_back(row(2, strip / 2), far_b, far_b + 1);
+  Eigen::MatrixXd v(static_cast<Eigen::Index>(points.size()), 3);
+  for (size_t i = 0; i < points.size(); ++i) v.row(static_cast<Eigen::Index>(i)) = points[i];
+  Eigen::MatrixXi f(static_cast<Eigen::Index>(triangles.size()), 3);
+  for (size_t i = 0; i < triangles.size(); ++i) f.row(static_cast<Eigen::Index>(i)) = triangles[i];
+  const MeshSegmentation s = segment_chen(v, f);
+  EXPECT_GT(s.diagnostics.edge_spread, ChenSegmentationOptions().adaptive_edge_spread);
+  EXPECT_EQ(s.diagnostics.rings, 1);
+  EXPECT_FALSE(s.diagnostics.noisy);
+  EXPECT_EQ(s.num_parts(), 2);
+  EXPECT_NE(s.vertex_labels(far_a), s.vertex_labels(far_b));
 }
 
 TEST(ChenSegmentation, DenseMugAndBottleStillGiveTwoParts) {
@@ -128,7 +213,8 @@ TEST(ChenSegmentation, DenseMugAndBottleStillGiveTwoParts) {
     options.target_vertices = 200000;
     const SyntheticObject o = make_named_object(name, options);
     const MeshSegmentation s = segment_chen(o.mesh.vertices(), o.mesh.faces());
-    EXPECT_EQ(s.diagnostics.rings, 6) << name;  // from density, as the thesis' laser scans
+    EXPECT_EQ(s.diagnostics.rings, 0) << name;  // uniform: the radius patch (the thesis' rule would take 6 rings)
+    EXPECT_FALSE(s.diagnostics.noisy) << name;
     EXPECT_EQ(s.num_parts(), 2) << name;
     EXPECT_GE(rand_index(s.vertex_labels, o.vertex_labels), 0.95) << name;
   }

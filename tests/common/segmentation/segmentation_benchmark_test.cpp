@@ -48,8 +48,9 @@ TEST(SegmentationBenchmark, ReadsLabelledPointCloudAndLabelLines) {
 // Optional: the six workshop tools of ../shared (skips when absent). Checks the closing-note
 // targets of issue 3 per tool: no over-segmentation (parts over 2 % of the area at least the
 // ground truth's and at most two more) and the mean Rand index >= 0.97.
-// The Hammer (58k vertices of CAD fans) gets 3 rings from the density rule, which make 88 % of
-// it boundary and 8 parts over 2 %; segment_chen's max_boundary_fraction narrows it to 2.
+// Their CAD tessellations (edge spread 13-139) take the rings; the Hammer (58k vertices of CAD
+// fans) gets 3 rings from the density rule, which make 88 % of it boundary and 8 parts over
+// 2 %; segment_chen's max_boundary_fraction narrows it to 2.
 TEST(SegmentationBenchmark, WorkshopToolsMeanRandIndexAndNoOverSegmentation) {
   const std::string dir = kShared + "/data/workshop-tools";
   if (!std::filesystem::exists(dir)) GTEST_SKIP() << dir << " absent";
@@ -59,6 +60,8 @@ TEST(SegmentationBenchmark, WorkshopToolsMeanRandIndexAndNoOverSegmentation) {
   for (const SegmentationCase& c : cases) {
     const LoadedMesh m = load_mesh(c.mesh_path);
     const MeshSegmentation s = segment_chen(m.mesh.vertices(), m.mesh.faces());
+    EXPECT_GE(s.diagnostics.rings, 1) << c.name;
+    EXPECT_FALSE(s.diagnostics.noisy) << c.name;
     const CaseScores r = score_segmentation_case(c, m.mesh.vertices(), m.mesh.faces(), s.face_labels,
                                                  metres_per_unit(m.report.unit));
     EXPECT_GE(r.parts_over_2_percent, r.truth_parts_over_2_percent) << c.name;
@@ -66,6 +69,28 @@ TEST(SegmentationBenchmark, WorkshopToolsMeanRandIndexAndNoOverSegmentation) {
     sum += r.scores.rand_index;
   }
   EXPECT_GE(sum / 6.0, 0.97);
+}
+
+// Optional: the four Princeton benchmark meshes of ../shared (skips when absent): smooth, dense,
+// uniform tessellations (edge spread 1.5-2.4) take the radius patch; issue 3 asks for a mean
+// 1 - Rand index of at most 0.25 against the people (CGAL SDF: 0.416; one ring: 0.637).
+TEST(SegmentationBenchmark, PrincetonMeanOneMinusRandIndexAtMostAQuarter) {
+  const std::string dir = kShared + "/data/princeton-seg";
+  if (!std::filesystem::exists(dir)) GTEST_SKIP() << dir << " absent";
+  double sum = 0.0;
+  const std::vector<SegmentationCase> cases = find_segmentation_cases(dir);
+  ASSERT_EQ(cases.size(), 4u);
+  for (const SegmentationCase& c : cases) {
+    const LoadedMesh m = load_mesh(c.mesh_path);
+    const MeshSegmentation s = segment_chen(m.mesh.vertices(), m.mesh.faces());
+    EXPECT_EQ(s.diagnostics.rings, 0) << c.name;
+    const CaseScores r = score_segmentation_case(c, m.mesh.vertices(), m.mesh.faces(), s.face_labels,
+                                                 metres_per_unit(m.report.unit));
+    EXPECT_GE(r.references, 10) << c.name;
+    EXPECT_GE(r.parts, 2) << c.name;
+    sum += 1.0 - r.scores.rand_index;
+  }
+  EXPECT_LE(sum / 4.0, 0.25);
 }
 
 }  // namespace

@@ -9,6 +9,10 @@
 //  2. Throughput: a stream of mixed objects with a window of requests in flight, with one and with
 //     two instances of every stage.
 //  3. Memory: VmRSS of every service after start, after 100 requests and over a soak.
+//  4. Load (issue 8, --only load): 1,000 requests written at a fixed rate (open loop: the rate does
+//     not wait for answers), the rate 90 % of what a closed-loop probe sustained, once without and
+//     once with the services' journal (--state-dir): sent, answered, lost, duplicates, p50 / p99
+//     latency, and the memory of every service at the start, the middle and the end.
 //
 // The services are child processes (tests/services/pipeline/service_processes.h) with their
 // default timings, on --domain (default 90), with the participant profile of --profiles
@@ -44,6 +48,7 @@
 #include "pipeline/segment_mesh.h"
 #include "pipeline_client.h"
 #include "planner/plan_request.h"
+#include "process_memory.h"
 #include "service_processes.h"
 
 namespace {
@@ -548,17 +553,176 @@ void bench_memory(BenchObject& small, std::size_t soak, std::size_t window, int 
   std::printf("\n");
 }
 
+// ---- 4. load ---------------------------------------------------------------------------------
+
+struct LoadMemory {
+  long long rss = -1, priv = -1;  // kB: VmRSS, private (smaps_rollup)
+};
+
+struct LoadRun {
+  std::string label;
+  double target_rate = 0;     // requests/s asked for
+  double sent_rate = 0;       // requests/s achieved by the writer
+  double answer_rate = 0;     // answered / (last answer - first write)
+  std::size_t sent = 0, answered = 0, lost = 0, duplicates = 0, stalls = 0;
+  std::vector<double> latencies_ms;
+  std::map<std::string, LoadMemory> memory[3];  // start, middle, end
+};
+
+std::map<std::string, LoadMemory> read_memory(gbc_test::ServicePipeline& pipeline, const std::vector<std::string>& names) {
+  std::map<std::string, LoadMemory> out;
+  for (const std::string& n : names) {
+    const pid_t pid = pipeline.process(n).pid();
+    out[n] = LoadMemory{proc_status_kb(pid, "VmRSS"), gbc_test::private_memory_kb(pid)};
+  }
+  return out;
+}
+
+// `count` requests of `object` written at `rate` per second (open loop) into `pipeline`, then up
+// to `drain` for the last answers. A write that finds the request writer full (64 unanswered
+// requests) waits, which is counted as a stall: the rate was above what the services sustain.
+LoadRun run_load(gbc_test::ServicePipeline& pipeline, const std::vector<std::string>& names, BenchObject& object,
+                 std::size_t count, double rate, const std::string& label, std::chrono::seconds drain) {
+  LoadRun out;
+  out.label = label;
+  out.target_rate = rate;
+  Client client(pipeline.participant(), 1);
+  std::map<std::string, Clock::time_point> pending;  // id -> written at
+  std::vector<std::string> ids;
+  out.memory[0] = read_memory(pipeline, names);
+  const auto start = Clock::now();
+  auto last_write = start, last_answer = start;
+  bool middle = false;
+  const auto collect = [&] {
+    for (auto it = pending.begin(); it != pending.end();) {
+      const auto r = client.collector.first(it->first);
+      if (!r) {
+        ++it;
+        continue;
+      }
+      out.latencies_ms.push_back(ms_between(it->second, r->at));
+      last_answer = std::max(last_answer, r->at);
+      client.sender.finished(it->first);
+      it = pending.erase(it);
+      ++out.answered;
+    }
+    if (!middle && out.answered >= count / 2) {
+      out.memory[1] = read_memory(pipeline, names);
+      middle = true;
+    }
+  };
+  for (std::size_t i = 0; i < count; ++i) {
+    const auto due = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(i / rate));
+    while (Clock::now() < due) {
+      collect();
+      std::this_thread::sleep_until(std::min(due, Clock::now() + 5ms));
+    }
+    gbc_test::restamp(object.request, "load");
+    const std::string id = object.request.request_id().to_string();
+    const auto t = Clock::now();
+    if (pending.size() >= 64) ++out.stalls;  // the writer keeps 64 unanswered requests: send() waits
+    if (!client.sender.send(object.request)) throw std::runtime_error("a request of the load could not be written in 10 s");
+    pending.emplace(id, t);
+    ids.push_back(id);
+    last_write = Clock::now();
+  }
+  out.sent = count;
+  out.sent_rate = static_cast<double>(count - 1) / std::chrono::duration<double>(last_write - start).count();
+  const auto give_up = Clock::now() + drain;
+  while (!pending.empty() && Clock::now() < give_up) {
+    client.collector.wait_for_count(client.collector.distinct() + 1, 20ms);
+    collect();
+  }
+  std::this_thread::sleep_for(2s);  // late duplicates; memory after the last answers
+  out.lost = pending.size();
+  for (const auto& [id, received] : client.collector.all()) {
+    if (received.size() > 1) out.duplicates += received.size() - 1;
+  }
+  out.answer_rate = static_cast<double>(out.answered) / std::chrono::duration<double>(last_answer - start).count();
+  if (!middle) out.memory[1] = read_memory(pipeline, names);
+  out.memory[2] = read_memory(pipeline, names);
+  for (const auto& [id, t] : pending) client.sender.finished(id);
+  return out;
+}
+
+void bench_load(BenchObject& object, std::size_t count, double rate, int domain, const fs::path& work_dir) {
+  std::printf("\n== 4. Load: %zu requests of %s (%lld v) written at a fixed rate (open loop), 1x pipeline, request "
+              "timeout %.0f s ==\n",
+              count, object.name.c_str(), object.vertices, object.request.timeout_ms() / 1e3);
+  std::printf("rate: given by --load-rate, or 90 %% of what a closed-loop probe (200 requests, 16 in flight) sustained.\n"
+              "latency = write -> GraspResult; lost = no result %s after the last write; duplicates = GraspResult\n"
+              "samples beyond the first per request (a KEEP_ALL reader). Memory: VmRSS / private (smaps_rollup), MB, of\n"
+              "each service at the first write, at %zu answers and 2 s after the last answer. 'journal' runs every\n"
+              "service with --state-dir (synchronous=NORMAL commits). Machine: %ld core(s), load average %s.\n\n",
+              "60 s", count / 2, ::sysconf(_SC_NPROCESSORS_ONLN), load_average().c_str());
+  std::vector<LoadRun> runs;
+  std::vector<std::string> names;
+  double probe_rate = 0;
+  for (const bool journal : {false, true}) {
+    gbc_test::ServicePipeline pipeline(domain, journal ? "bench_load_journal" : "bench_load");
+    names.clear();
+    for (const char* stage : kStages) {
+      const std::string name = std::string(stage) + "-1";
+      std::vector<std::string> flags = kUserTimings;
+      if (journal) {
+        const fs::path state = work_dir / "state";
+        fs::remove_all(state);
+        for (const char* f : {"--state-dir", state.c_str()}) flags.emplace_back(f);
+      }
+      pipeline.start(stage, name, flags);
+      names.push_back(name);
+    }
+    const ::testing::AssertionResult up = pipeline.wait_accepting(names, 120s);
+    if (!up) throw std::runtime_error(std::string("the services did not come up: ") + up.message());
+    std::vector<BenchObject*> mix = {&object};
+    {
+      Client client(pipeline.participant(), 1);
+      const StreamResult probe = run_stream(client, mix, journal ? 50 : 200, 16, "probe");  // warm-up (and probe)
+      if (!journal) {
+        probe_rate = static_cast<double>(probe.requests) / probe.seconds;
+        std::printf("probe (closed loop, 16 in flight, %zu requests): %.1f requests/s, p50 %.1f ms, p99 %.1f ms\n",
+                    probe.requests, probe_rate, median(probe.latencies_ms), percentile(probe.latencies_ms, 99));
+        std::fflush(stdout);
+      }
+    }
+    const double r = rate > 0 ? rate : 0.9 * probe_rate;
+    runs.push_back(run_load(pipeline, names, object, count, r, journal ? "journal" : "no journal", 60s));
+    std::fprintf(stderr, "bench_services: load (%s) done\n", runs.back().label.c_str());
+    pipeline.stop_all();
+  }
+  std::printf("\n%-11s %8s %8s %8s %6s %9s %5s %5s %6s %8s %8s %8s\n", "services", "rate", "sent/s", "answer/s", "sent",
+              "answered", "lost", "dup", "stalls", "p50 ms", "p99 ms", "max ms");
+  for (const LoadRun& r : runs) {
+    std::printf("%-11s %8.1f %8.1f %8.1f %6zu %9zu %5zu %5zu %6zu %8.1f %8.1f %8.1f\n", r.label.c_str(), r.target_rate,
+                r.sent_rate, r.answer_rate, r.sent, r.answered, r.lost, r.duplicates, r.stalls, median(r.latencies_ms),
+                percentile(r.latencies_ms, 99),
+                r.latencies_ms.empty() ? std::nan("") : *std::max_element(r.latencies_ms.begin(), r.latencies_ms.end()));
+  }
+  const auto mb = [](long long kb) { return static_cast<double>(kb) / 1024.0; };
+  std::printf("\nmemory, MB: VmRSS / private at start -> middle -> end (end - start of private)\n");
+  for (const LoadRun& r : runs) {
+    for (const std::string& n : names) {
+      const LoadMemory& a = r.memory[0].at(n);
+      const LoadMemory& b = r.memory[1].at(n);
+      const LoadMemory& c = r.memory[2].at(n);
+      std::printf("%-11s %-13s %6.1f / %5.1f -> %6.1f / %5.1f -> %6.1f / %5.1f   (%+.1f)\n", r.label.c_str(), n.c_str(),
+                  mb(a.rss), mb(a.priv), mb(b.rss), mb(b.priv), mb(c.rss), mb(c.priv), mb(c.priv - a.priv));
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   gbc::cli::CommandLine cmd(
       "bench_services [--runs N] [--stream N] [--window K] [--soak N] [--timeout S] [--domain D] [--profiles FILE] "
-      "[--only LIST]",
+      "[--only LIST] [--load N] [--load-rate R] [--load-domain D]",
       "Benchmarks of the gbc services (issue 7): 1. latency of the four services as separate processes over the "
       "in-process pipeline (plan_object) on the synthetic mug, the workshop Hammer (" GBC_SHARED_DIR
       "/data/workshop-tools/Hammer/mesh.ply, millimetres; skipped when absent) and a 200k-vertex mug, with the "
       "per-stage split from the result's trace; 2. throughput on a stream of mixed objects with one and with two "
-      "instances of every stage; 3. VmRSS of each service after start, after 100 requests and over a soak. "
+      "instances of every stage; 3. VmRSS of each service after start, after 100 requests and over a soak; 4. (--only "
+      "load) 1,000 requests at a fixed rate, without and with the services' journal: lost, duplicates, p50/p99, memory. "
       "Prints tables; asserts nothing. Service logs go to " GBC_TEST_BINARY_DIR "/bench_*.log.");
   cmd.add_option("--runs", "N", "timed runs per object in the latency table (after one warm-up run)", "7");
   cmd.add_option("--large-vertices", "V", "vertex count of the large object (gbc generate mug --vertices V)", "200000");
@@ -573,7 +737,11 @@ int main(int argc, char** argv) {
   cmd.add_option("--domain", "D", "DDS domain of the services and of this program", "90");
   cmd.add_option("--profiles", "FILE.xml", "Fast DDS participant profiles (FASTRTPS_DEFAULT_PROFILES_FILE for this program "
                                             "and the services)", GBC_BENCH_DEFAULT_PROFILES);
-  cmd.add_option("--only", "LIST", "comma-separated subset of latency,throughput,memory", "latency,throughput,memory");
+  cmd.add_option("--only", "LIST", "comma-separated subset of latency,throughput,memory,load (load is not in the default)",
+                 "latency,throughput,memory");
+  cmd.add_option("--load", "N", "requests of the load run", "1000");
+  cmd.add_option("--load-rate", "R", "requests/s of the load run (0: 90 % of what a closed-loop probe sustains)", "0");
+  cmd.add_option("--load-domain", "D", "DDS domain of the load run", "92");
   cmd.add_option("--work-dir", "DIR", "where the generated meshes go (removed afterwards)",
                  std::string(GBC_TEST_BINARY_DIR) + "/bench_tmp");
   try {
@@ -608,6 +776,13 @@ int main(int argc, char** argv) {
   const bool do_latency = only.find(",latency,") != std::string::npos;
   const bool do_throughput = only.find(",throughput,") != std::string::npos;
   const bool do_memory = only.find(",memory,") != std::string::npos;
+  const bool do_load = only.find(",load,") != std::string::npos;
+  const long long load_count = cmd.integer_option("--load"), load_domain = cmd.integer_option("--load-domain");
+  const double load_rate = cmd.number_option("--load-rate");
+  if (load_count < 10 || load_domain < 0 || load_domain > 232 || !(load_rate >= 0 && load_rate <= 10000)) {
+    std::cerr << "bench_services: --load >= 10, --load-domain in [0, 232], --load-rate in [0, 10000]\n";
+    return 2;
+  }
   const std::string profiles = fs::absolute(cmd.option("--profiles")).string();
   if (!fs::exists(profiles)) {
     std::cerr << "bench_services: no profiles file " << profiles << "\n";
@@ -669,6 +844,11 @@ int main(int argc, char** argv) {
       BenchObject small = make_object("sphere_762", generate(dir, "sphere_762", "sphere_762"), gbc::LengthUnit::kAuto,
                                       static_cast<std::uint32_t>(soak_timeout_s * 1000));
       bench_memory(small, static_cast<std::size_t>(soak), static_cast<std::size_t>(window), static_cast<int>(domain));
+    }
+    if (do_load) {
+      BenchObject small = make_object("sphere_762", generate(dir, "sphere_762", "sphere_762_load"), gbc::LengthUnit::kAuto,
+                                      60000);
+      bench_load(small, static_cast<std::size_t>(load_count), load_rate, static_cast<int>(load_domain), dir);
     }
     std::error_code ec;
     fs::remove_all(dir, ec);

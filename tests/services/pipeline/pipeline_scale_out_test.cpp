@@ -26,9 +26,14 @@ using namespace std::chrono_literals;
 
 constexpr int kRequests = 200;
 constexpr int kKillAfter = kRequests / 2;  // results in when fitter-b is frozen
-// Frozen this long before the kill: below the 1 s stale time of the fast timings, so its peers still
-// count it live and leave it its share of the new requests, which it never fits.
+// Frozen at least this long before the kill: below the 1 s stale time of the fast timings, so its
+// peers still count it live and leave it its share of the new requests, which it never fits...
 constexpr auto kFrozenBeforeKill = std::chrono::milliseconds(400);
+// ...and longer if no request it owns was sent since the freeze (on a loaded machine the stream
+// can stall behind the classifier and planners: once all of fitter-b's share had been fitted before
+// the freeze and nothing new reached it, the kill tested no takeover). Past the stale time its peers
+// declare it dead while it is frozen and take its share over all the same.
+constexpr auto kFrozenAtMost = std::chrono::seconds(5);
 constexpr std::size_t kInFlight = 24;       // outstanding requests (the MeshRequest writer keeps 64)
 
 }  // namespace
@@ -69,6 +74,7 @@ TEST(ServicesPipeline, ScaleOutAnswersEveryRequestOnceWhenAFitterIsKilled) {
   bool killed = false;
   bool frozen = false;
   Clock::time_point frozen_at{};
+  std::size_t sent_at_freeze = 0;
   const auto started = Clock::now();
   Clock::time_point kill_time{};
   const auto give_up = started + 240s;
@@ -96,8 +102,19 @@ TEST(ServicesPipeline, ScaleOutAnswersEveryRequestOnceWhenAFitterIsKilled) {
       ASSERT_EQ(::kill(pipeline.process("fitter-b").pid(), SIGSTOP), 0);
       frozen = true;
       frozen_at = Clock::now();
+      sent_at_freeze = ids.size();
     }
-    if (frozen && !killed && Clock::now() - frozen_at >= kFrozenBeforeKill) {
+    const auto owned_by_b_since_freeze = [&] {
+      for (std::size_t i = sent_at_freeze; i < ids.size(); ++i) {
+        if (fitters[static_cast<std::size_t>(gbc::dds::rendezvous_owner(fitters, ids[i]))] == "fitter-b" &&
+            outstanding.count(ids[i]) > 0) {
+          return true;
+        }
+      }
+      return false;
+    };
+    if (frozen && !killed && Clock::now() - frozen_at >= kFrozenBeforeKill &&
+        (owned_by_b_since_freeze() || Clock::now() - frozen_at >= kFrozenAtMost)) {
       pipeline.process("fitter-b").kill();
       for (const auto& [id, received] : results.all()) ++fit_before_kill[received.front().result.trace().fit().instance().to_string()];
       for (const std::string& id : outstanding) {
@@ -107,7 +124,8 @@ TEST(ServicesPipeline, ScaleOutAnswersEveryRequestOnceWhenAFitterIsKilled) {
       kill_time = Clock::now();
       std::cerr << "SIGKILLed fitter-b after " << results.distinct() << " results, "
                 << std::chrono::duration<double>(kill_time - started).count() << " s into the stream ("
-                << open_at_kill.size() << " requests outstanding)\n";
+                << open_at_kill.size() << " requests outstanding, frozen for "
+                << std::chrono::duration<double, std::milli>(kill_time - frozen_at).count() << " ms)\n";
     }
   }
   const double stream_s = std::chrono::duration<double>(Clock::now() - started).count();
