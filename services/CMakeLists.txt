@@ -15,6 +15,7 @@ add_library(gbc_services STATIC
   dds/participant.cpp
   dds/participant_security.cpp
   dds/handshake_watch.cpp
+  dds/installed_file.cpp
   dds/rendezvous.cpp
   dds/stage_runtime.cpp
   dds/service_main.cpp

@@ -5,7 +5,8 @@
 #                           gbc-discovery-server, gbcctl
 #   /opt/gbc/share          dds/ (qos.xml, cross_host.xml, local.xml), discovery/ (server.xml,
 #                           client.xml.in, render-client-profile.sh), config/gbc_defaults.yaml,
-#                           hands/, doc/README.md
+#                           model/handle_model.yml, hands/, doc/README.md (the installed programs
+#                           use share/dds/qos.xml and share/model/handle_model.yml by default)
 #   /etc/systemd/system     gbc-{segmenter,fitter,classifier,planner,discovery}@.service, gbc.target
 #   /etc/gbc/host.env       from host.env.example, only if absent (edit it, then `gbcctl configure`)
 #   /etc/gbc/dds-profile.xml  rendered from host.env (discovery-server client profile)
@@ -32,7 +33,7 @@ for binary in services/gbc-segmenter services/gbc-fitter services/gbc-classifier
 done
 
 install -d "$root$prefix/bin" "$root$prefix/share/dds" "$root$prefix/share/discovery" "$root$prefix/share/config" \
-  "$root$prefix/share/hands" "$root$prefix/share/doc" "$root/etc/gbc" "$root/etc/systemd/system" "$root/etc/sysctl.d"
+  "$root$prefix/share/hands" "$root$prefix/share/model" "$root$prefix/share/doc" "$root/etc/gbc" "$root/etc/systemd/system" "$root/etc/sysctl.d"
 install -m 0755 "$build_dir/services/gbc-segmenter" "$build_dir/services/gbc-fitter" "$build_dir/services/gbc-classifier" \
   "$build_dir/services/gbc-planner" "$build_dir/services/cli/gbc" "$repo/deploy/discovery/gbc-discovery-server" \
   "$repo/deploy/systemd/gbcctl" "$root$prefix/bin/"
@@ -41,6 +42,7 @@ install -m 0644 "$repo/deploy/discovery/server.xml" "$repo/deploy/discovery/clie
 install -m 0755 "$repo/deploy/discovery/render-client-profile.sh" "$root$prefix/share/discovery/"
 install -m 0644 "$repo/common/config/gbc_defaults.yaml" "$root$prefix/share/config/"
 install -m 0644 "$repo"/deploy/hands/*.yaml "$root$prefix/share/hands/"
+install -m 0644 "$repo/common/classify/model/handle_model.yml" "$root$prefix/share/model/"
 install -m 0644 "$repo/README.md" "$root$prefix/share/doc/"
 install -m 0644 "$repo"/deploy/systemd/*@.service "$repo/deploy/systemd/gbc.target" "$root/etc/systemd/system/"
 install -m 0644 "$repo/deploy/dds/90-gbc-udp-buffers.conf" "$root/etc/sysctl.d/"

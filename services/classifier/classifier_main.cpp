@@ -1,5 +1,6 @@
 // gbc-classifier: PartModels -> which part is the handle (the 16-5-1 perceptron's tournament) -> HandleChoice.
 #include "classifier/classify_request.h"
+#include "dds/installed_file.h"
 #include "dds/service_main.h"
 #include "dds/stage_output.h"
 #include "dds/stage_runtime.h"
@@ -15,7 +16,7 @@ namespace services = gbc::services;
 using gbc::HandleClassifier;
 
 void serve(const dds::ServiceSetup& setup) {
-  const std::string model_path = setup.config.classifier.model.empty() ? GBC_DEFAULT_HANDLE_MODEL
+  const std::string model_path = setup.config.classifier.model.empty() ? dds::default_handle_model()
                                                                        : setup.config.classifier.model;
   const HandleClassifier classifier = HandleClassifier::load(model_path);
   dds::StageRuntime<msg::PartModels> rt(setup.runtime, [](const msg::PartModels&) { return true; });

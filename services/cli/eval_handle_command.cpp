@@ -9,6 +9,7 @@
 #include "classify/handle_classifier.h"
 #include "classify/mesh_handle.h"
 #include "command_line.h"
+#include "dds/installed_file.h"
 #include "exit_status.h"
 #include "mesh/load_mesh.h"
 #include "segment_options.h"
@@ -58,7 +59,7 @@ int run_eval_handle(const std::vector<std::string>& args) {
                   "exit status: 0 done (whatever the hits); 1 model or a tool unreadable; 2 usage error");
   cmd.add_positional("DIR...", "tool folders");
   cmd.set_positional_count(1, 1000);
-  cmd.add_option("--model", "MODEL.yml", "handle model (gbc train)", GBC_DEFAULT_HANDLE_MODEL);
+  cmd.add_option("--model", "MODEL.yml", "handle model (gbc train)", dds::default_handle_model());
   add_segment_options(cmd);
   cmd.add_flag("--json", "print the table as JSON lines");
   cmd.parse(args);

@@ -9,6 +9,7 @@
 #include "classify/handle_classifier.h"
 #include "classify/mesh_handle.h"
 #include "command_line.h"
+#include "dds/installed_file.h"
 #include "exit_status.h"
 #include "mesh/load_mesh.h"
 #include "segment_options.h"
@@ -52,7 +53,7 @@ void write_handle_ply(const std::string& path, const Eigen::MatrixXd& v, const E
 }  // namespace
 
 HandleClassifier load_handle_model(const CommandLine& cmd) {
-  const std::string path = cmd.has_option("--model") ? cmd.option("--model") : std::string(GBC_DEFAULT_HANDLE_MODEL);
+  const std::string path = cmd.has_option("--model") ? cmd.option("--model") : dds::default_handle_model();
   return HandleClassifier::load(path);
 }
 
@@ -69,7 +70,7 @@ int run_handle(const std::vector<std::string>& args) {
   cmd.add_positional("FILE", "mesh file (OBJ, PLY, STL, OFF, glTF/GLB)");
   cmd.set_positional_count(1, 1);
   cmd.add_option("--out", "PARTS.ply", "labelled output mesh");
-  cmd.add_option("--model", "MODEL.yml", "handle model (gbc train)", GBC_DEFAULT_HANDLE_MODEL);
+  cmd.add_option("--model", "MODEL.yml", "handle model (gbc train)", dds::default_handle_model());
   cmd.add_option("--units", "m|mm|auto", "unit of the input coordinates", "auto");
   add_segment_options(cmd);
   cmd.add_flag("--json", "print the result as JSON");

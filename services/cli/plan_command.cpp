@@ -12,6 +12,7 @@
 #include "classify/handle_classifier.h"
 #include "command_line.h"
 #include "dds/grasp_result_convert.h"
+#include "dds/installed_file.h"
 #include "dds/part_models_convert.h"
 #include "exit_status.h"
 #include "grasp_result_json.h"
@@ -108,7 +109,7 @@ int run_plan(const std::vector<std::string>& args) {
                  "bounding-box diagonal; 0: torques in metres (small objects then look rank-deficient to the "
                  "planner's tolerances)",
                  "auto");
-  cmd.add_option("--model", "MODEL.yml", "handle model (gbc train)", GBC_DEFAULT_HANDLE_MODEL);
+  cmd.add_option("--model", "MODEL.yml", "handle model (gbc train)", dds::default_handle_model());
   cmd.add_option("--json", "OUT.json", "write the result as JSON");
   cmd.add_option("--png", "OUT.png", "write a picture of the grasp (two views, parts coloured, the handle bright, contacts red)");
   cmd.add_option("--units", "m|mm|auto", "unit of the input coordinates (as in gbc inspect)", "auto");

@@ -2,11 +2,13 @@
 
 #include <unistd.h>
 
+#include "dds/installed_file.h"
+
 namespace gbc::cli {
 
 void add_participant_options(CommandLine& cmd) {
   cmd.add_option("--domain", "N", "DDS domain id", "0");
-  cmd.add_option("--qos", "FILE.xml", "endpoint QoS profiles", GBC_DEFAULT_QOS_FILE);
+  cmd.add_option("--qos", "FILE.xml", "endpoint QoS profiles", dds::default_qos_file());
   cmd.add_option("--secure", "DIR", "DDS Security with the files of deploy/security/make-identities.sh in DIR");
   cmd.add_option("--identity", "NAME", "the identity in the --secure DIR (tools: all topics; controller: GraspResult)",
                  "tools");

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "command_line.h"
+#include "dds/installed_file.h"
 
 namespace gbc::dds {
 
@@ -44,7 +45,7 @@ std::optional<ServiceSetup> parse_service_command_line(const std::string& progra
   cmd.add_option("--domain", "N", "DDS domain id (0..232; keep <= 100)", "0");
   cmd.add_option("--instance", "NAME", "unique instance name (default <stage>-<pid>@<host>)");
   cmd.add_option("--config", "FILE.yaml", "library options (common/config/gbc_defaults.yaml lists every key)");
-  cmd.add_option("--qos", "FILE.xml", "endpoint QoS profiles", GBC_DEFAULT_QOS_FILE);
+  cmd.add_option("--qos", "FILE.xml", "endpoint QoS profiles", default_qos_file());
   cmd.add_option("--heartbeat-ms", "T", "ServiceStatus period", std::to_string(defaults.heartbeat_period_ms));
   cmd.add_option("--stale-ms", "T", "a silent peer is dead after this; its requests move to the survivors",
                  std::to_string(defaults.stale_after_ms));

@@ -27,3 +27,11 @@ foreach(_t IN LISTS multihost_test_TESTS)
 endforeach()
 ]=])
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${_deploy_properties_file}")
+
+# deploy/systemd/install.sh into a staging root: installed programs find share/dds/qos.xml and
+# share/model/handle_model.yml by themselves (no DDS participant is created).
+gbc_add_test(install_test SOURCES install_test.cpp)
+target_compile_definitions(install_test PRIVATE
+  GBC_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy"
+  GBC_BUILD_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(install_test gbc gbc-segmenter gbc-fitter gbc-classifier gbc-planner)

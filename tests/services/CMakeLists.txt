@@ -3,6 +3,7 @@ gbc_add_test(recording_test SOURCES dds/recording_test.cpp LIBS gbc_services DDS
 gbc_add_test(rendezvous_test SOURCES dds/rendezvous_test.cpp LIBS gbc_services)
 gbc_add_test(sharded_work_test SOURCES dds/sharded_work_test.cpp LIBS gbc_services)
 gbc_add_test(request_journal_test SOURCES dds/request_journal_test.cpp LIBS gbc_services)
+gbc_add_test(installed_file_test SOURCES dds/installed_file_test.cpp LIBS gbc_services)
 gbc_add_test(part_models_convert_test SOURCES dds/part_models_convert_test.cpp LIBS gbc_services)
 gbc_add_test(endpoint_qos_test SOURCES dds/endpoint_qos_test.cpp LIBS gbc_services DDS_DOMAIN 40)
 gbc_add_test(services_convert_test SOURCES dds/services_convert_test.cpp LIBS gbc_services)
