@@ -27,7 +27,11 @@ using namespace std::chrono_literals;
 
 constexpr int kParticipants = 7;  // 21 pairs per round: at ~3 % a stall in about every other round
 constexpr int kRounds = 2;
-constexpr auto kRound = 13s;      // a stall is acted on after 3 s (--stall-seconds), 6 s for the smaller GUID
+// A stall is acted on after 3 s (--stall-seconds) by the greater GUID, after 9 s by the smaller one
+// (handshake_watch.h); the probes print their peers 2 s before the round ends, so a round covers
+// the slower side's restart, a fresh participant's discovery and its handshakes with 6 s to spare
+// on a loaded machine (13 s rounds, 2 s short of that, failed once in a ctest -j4 of the suite).
+constexpr auto kRound = 19s;
 
 bool wait_exit(gbc_test::ChildProcess& child, std::chrono::seconds limit) {
   const auto until = gbc_test::Clock::now() + limit;
