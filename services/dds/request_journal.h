@@ -80,6 +80,8 @@
 #include <string>
 #include <vector>
 
+#include "dds/sharded_work.h"
+
 struct sqlite3;
 struct sqlite3_stmt;
 
@@ -96,7 +98,7 @@ struct RequestJournalOptions {
   std::string directory;                 ///< the --state-dir; created if missing
   std::string instance;                  ///< the service instance; names the file, so it must be stable across restarts
   bool fsync = false;                    ///< synchronous=FULL: commits survive a power loss too (slower)
-  std::size_t answered_memory = 16384;   ///< answered ids kept, newest (as ShardedWorkOptions::done_memory)
+  std::size_t answered_memory = ShardedWorkOptions{}.done_memory;  ///< answered ids kept, newest (as many as ShardedWork remembers)
 };
 
 /// One accepted, not yet answered request.

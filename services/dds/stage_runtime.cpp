@@ -19,11 +19,12 @@ namespace fdds = eprosima::fastdds::dds;
 
 namespace {
 
-// How long an accepted or answered id is listed in the heartbeats (as
-// ShardedWorkOptions::finished_window): longer than a restart takes to discover its peers.
-constexpr auto kListedWindow = std::chrono::seconds(10);
-// Answered ids remembered in memory (as ShardedWorkOptions::done_memory).
-constexpr std::size_t kAnsweredMemory = 16384;
+// How long an accepted or answered id is listed in the heartbeats: as long as ShardedWork lists a
+// finished one (its finished_window), longer than a restart takes to discover its peers.
+const auto kListedWindow = ShardedWorkOptions{}.finished_window;
+// Answered ids remembered in memory: as many as ShardedWork remembers finished ones (done_memory);
+// the journal keeps as many (RequestJournalOptions::answered_memory), so a restart restores them all.
+const std::size_t kAnsweredMemory = ShardedWorkOptions{}.done_memory;
 
 const char* stage_word(gbc::msg::PipelineStage stage) {
   switch (stage) {

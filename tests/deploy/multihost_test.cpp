@@ -306,14 +306,7 @@ TEST(DeployMultiHost, LosingAFitterHostToACrashOrAPulledCableLosesNoRequest) {
       ++stream_sent;
     }
     std::this_thread::sleep_for(20ms);
-    for (auto it = outstanding.begin(); it != outstanding.end();) {
-      if (results.first(*it)) {
-        sender.finished(*it);
-        it = outstanding.erase(it);
-      } else {
-        ++it;
-      }
-    }
+    gbc_test::drop_answered(outstanding, results, sender);
     if (phase == Phase::kAllUp && results.distinct() >= static_cast<std::size_t>(kCrashAfter)) {
       // fitter-a's host hangs (every process in its namespace stopped), then dies.
       ASSERT_GT(net.signal_all("fitter-a", SIGSTOP), 0);

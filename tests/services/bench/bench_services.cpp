@@ -39,6 +39,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_stats.h"
 #include "classify/handle_classifier.h"
 #include "command_line.h"
 #include "config/stage_config.h"
@@ -55,6 +56,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using gbc_test::Clock;
+using gbc_test::median;
+using gbc_test::percentile;
 using namespace std::chrono_literals;
 
 const char* const kStages[] = {"segmenter", "fitter", "classifier", "planner"};
@@ -65,21 +68,6 @@ const char* const kStages[] = {"segmenter", "fitter", "classifier", "planner"};
 const std::vector<std::string> kUserTimings = {"--heartbeat-ms", "500", "--stale-ms", "2000", "--warmup-ms", "1000"};
 
 double ms_between(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-// Nearest-rank percentile (p in (0, 100]).
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(v.size())));
-  return v[std::min(v.size() - 1, rank == 0 ? 0 : rank - 1)];
-}
 
 // A field of /proc/<pid>/status in kB (VmRSS, VmHWM), -1 when unreadable.
 long long proc_status_kb(pid_t pid, const std::string& field) {

@@ -111,14 +111,7 @@ TEST(ServicesPipeline, ChaosKillsOfRandomInstancesLoseAndRepeatNothing) {
       outstanding.insert(ids.back());
     }
     std::this_thread::sleep_for(20ms);
-    for (auto it = outstanding.begin(); it != outstanding.end();) {
-      if (results.first(*it)) {
-        sender.finished(*it);
-        it = outstanding.erase(it);
-      } else {
-        ++it;
-      }
-    }
+    gbc_test::drop_answered(outstanding, results, sender);
     const std::size_t answered = results.distinct();
     const auto now = Clock::now();
     for (auto it = restart_due.begin(); it != restart_due.end();) {

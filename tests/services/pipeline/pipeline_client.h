@@ -13,9 +13,11 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstddef>
 #include <cstdlib>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <set>
 #include <string>
@@ -196,6 +198,24 @@ class ResultCollector {
   std::map<std::string, std::vector<Received>> results_;
   std::size_t samples_ = 0;
 };
+
+/// Drops from `outstanding` (request ids) every id that `results` has a result for, and tells
+/// `sender` each one is finished (its TRANSIENT_LOCAL history goes, as gbc submit does); the ids
+/// still unanswered stay. Returns how many were dropped.
+inline std::size_t drop_answered(std::set<std::string>& outstanding, const ResultCollector& results,
+                                 RequestSender& sender) {
+  std::size_t dropped = 0;
+  for (auto it = outstanding.begin(); it != outstanding.end();) {
+    if (results.first(*it)) {
+      sender.finished(*it);
+      it = outstanding.erase(it);
+      ++dropped;
+    } else {
+      ++it;
+    }
+  }
+  return dropped;
+}
 
 inline const char* status_name(gbc::msg::ResultStatus s) {
   switch (s) {

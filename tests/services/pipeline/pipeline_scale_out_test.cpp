@@ -88,14 +88,7 @@ TEST(ServicesPipeline, ScaleOutAnswersEveryRequestOnceWhenAFitterIsKilled) {
       outstanding.insert(ids.back());
     }
     std::this_thread::sleep_for(20ms);
-    for (auto it = outstanding.begin(); it != outstanding.end();) {
-      if (results.first(*it)) {
-        sender.finished(*it);
-        it = outstanding.erase(it);
-      } else {
-        ++it;
-      }
-    }
+    gbc_test::drop_answered(outstanding, results, sender);
     if (!frozen && results.distinct() >= static_cast<std::size_t>(kKillAfter)) {
       // Freeze fitter-b first (SIGSTOP) and keep streaming for less than the stale time, so that
       // requests it owns pile up unfitted in its hands whatever the machine's speed; then kill it.

@@ -50,7 +50,8 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${_labels_file}")
 
 gbc_add_bench(bench_security SOURCES bench_security.cpp LIBS gbc_services GTest::gtest)
 target_include_directories(bench_security PRIVATE ${PROJECT_SOURCE_DIR}/tests/services/pipeline
-                                                  ${PROJECT_SOURCE_DIR}/tests/services/security)
+                                                  ${PROJECT_SOURCE_DIR}/tests/services/security
+                                                  ${PROJECT_SOURCE_DIR}/tests/services/bench)
 target_compile_definitions(bench_security PRIVATE
   GBC_MAKE_IDENTITIES="${GBC_MAKE_IDENTITIES}"
   GBC_CLI_PATH="$<TARGET_FILE:gbc>"

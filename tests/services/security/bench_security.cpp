@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_stats.h"
 #include "command_line.h"
 #include "pipeline_client.h"
 #include "security_files.h"
@@ -32,23 +33,11 @@ namespace {
 
 namespace fs = std::filesystem;
 using gbc_test::Clock;
+using gbc_test::median;
+using gbc_test::percentile;
 using namespace std::chrono_literals;
 
 const char* const kStages[] = {"segmenter", "fitter", "classifier", "planner"};
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(v.size())));
-  return v[std::min(v.size() - 1, rank == 0 ? 0 : rank - 1)];
-}
 
 // One pipeline: its four services, this program's participant on its domain, a sender and a collector.
 struct Pipeline {
