@@ -17,6 +17,7 @@ include(GoogleTest)
 #   69  tests/services/pipeline/pipeline_chaos_test
 #   70  tests/interop/interop_cyclone_test
 #   71  tests/deploy/multihost_test (its hosts are network namespaces of their own)
+#   72  tests/services/pipeline/pipeline_missing_input_test
 #   90, 91, 92  tests/services/bench/bench_services (a bench, not a ctest; its default, soak and load domains)
 #   93, 94  tests/services/security/bench_security (a bench: its unsecured and secured pipelines)
 set(GBC_TEST_DDS_PROFILES "${CMAKE_CURRENT_SOURCE_DIR}/dds/loopback_profiles.xml")

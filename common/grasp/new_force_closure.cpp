@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "grasp/positive_dependency.h"
+
 namespace gbc {
 
 namespace {
@@ -189,6 +191,15 @@ bool NewForceClosureTest::scan_facets(bool stop_at_first) const {
 
 bool NewForceClosureTest::first_fingers_closure() const {
   if (!has_bases()) return false;
+  // Three fingers of three edges (the default 4-finger grasp): a 2-D clipping in pivot
+  // coordinates decides it in ~150 flops, where the facet search must examine all 126 fives of
+  // a closed draw to find none. A draw that is not closed still gets its first facet: it is the
+  // screen that rejects most nth-finger wrenches in test().
+  if (determinants_.columns() == 9) {
+    if (has_strictly_positive_dependency(determinants_.pivot_complement(), kFacetZero)) return true;
+    if (facets_.empty()) scan_facets(true);
+    return false;
+  }
   if (!facets_.empty()) return false;
   return !scan_facets(true);
 }

@@ -103,8 +103,10 @@ class NewForceClosureTest {
   /// True when the n-1 fingers' own wrenches are already force closure (they positively span
   /// R^6: rank 6 and no facet, i.e. no 5 of them span a hyperplane with all the others on one
   /// side). Then any nth finger completes the grasp; the thesis' syntheses (5.2.1, 5.2.2) draw
-  /// first fingers "not in force-closure". Exact up to the sign of numerically zero determinants
-  /// (rank ratio below 1e-12 counts as on the hyperplane). Usually stops at the first facet found.
+  /// first fingers "not in force-closure". For 9 wrenches (three fingers, m = 3) a strictly
+  /// positive dependency in pivot coordinates decides it (has_strictly_positive_dependency, margin
+  /// 1e-12); otherwise the facet search, exact up to the sign of numerically zero determinants
+  /// (rank ratio below 1e-12 counts as on the hyperplane), which usually stops at the first facet.
   bool first_fingers_closure() const;
 
   /// Tests a candidate nth finger.

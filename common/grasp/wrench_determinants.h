@@ -130,6 +130,10 @@ class WrenchDeterminants {
   /// det(those columns) = sign * (a positive number) * determinant(s).
   std::array<int, 6> six_columns(int s, double* sign = nullptr) const;
 
+  /// M = A^-1 U_rest, 6 x (k - 6): the non-pivot unit wrenches in pivot coordinates, positions 6..k-1.
+  Eigen::Map<const Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor>> pivot_complement() const {
+    return {m_.data(), 6, columns() - 6};
+  }
   /// y = A^-1 x: numerators are linear in it (five_coefficients). A^-1 is formed on first use.
   Wrench pivot_coordinates(const Wrench& x) const {
     if (!inverse_ready_) compute_inverse();

@@ -62,9 +62,16 @@ void serve(const dds::ServiceSetup& setup) {
       const std::string object = have_choice ? in.choice->object_id() : in.mesh->object_id();
       const long long stamp = have_choice ? in.choice->stamp_ns() : in.mesh->stamp_ns();
       deadline = have_choice ? in.choice->deadline_ns() : in.mesh->deadline_ns();
-      const msg::PipelineStage stage = !have_choice ? msg::STAGE_CLASSIFY : msg::STAGE_PLAN;
+      // The stage whose output this planner lacks: the classifier's HandleChoice, else (an OK
+      // choice came, so the segmenter did answer the fitter) the SegmentedMesh on its way here.
+      const bool lacks_mesh = have_choice && !in.mesh && in.choice->status() == msg::STATUS_OK;
+      const msg::PipelineStage stage = !have_choice ? msg::STAGE_CLASSIFY
+                                     : lacks_mesh   ? msg::STAGE_SEGMENT
+                                                    : msg::STAGE_PLAN;
       services::fail_request(id_source.to_string(), object, stamp, msg::STATUS_TIMEOUT, stage, "timeout",
                              !have_choice ? "the request's deadline passed before its HandleChoice arrived"
+                             : lacks_mesh ? "the request's deadline passed before its SegmentedMesh reached the planner "
+                                            "(its HandleChoice came)"
                                           : "the request's deadline passed before a planner took it",
                              out);
       if (have_choice) out.trace(in.choice->trace());

@@ -368,6 +368,7 @@ constexpr std::size_t kVariantCount = sizeof kVariants / sizeof kVariants[0];
 // Runs of one configuration: CPU and wall time per grasp found, Ferrari-Canny quality.
 struct Runs {
   std::vector<double> cpu_ms, wall_ms, quality;
+  std::vector<double> nth_tests;  // per grasp found: nth fingers tested (= first-finger draws that passed, at alpha 1)
   int found = 0, total = 0;
 };
 
@@ -397,6 +398,7 @@ Runs run_planner(const Object& o, const Variant& v, double threshold, double alp
     const double cpu = thread_cpu_ms() - c0;
     ++out.total;
     if (r.status != GraspStatus::kForceClosure) continue;
+    out.nth_tests.push_back(static_cast<double>(r.nth_tests));
     ++out.found;
     out.cpu_ms.push_back(cpu);
     out.wall_ms.push_back(r.elapsed_ms);
@@ -428,6 +430,34 @@ void print_row(const char* label, const Runs& c, const Runs& n, Worst& worst) {
 const char* kRowHeader =
     "| %s | classic mean | classic median | classic p95 | new mean | new median | new p95 | n/c means | n/c medians | n/c p95 | n/c wall medians | found new | found classic |\n"
     "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+
+// CPU ms of a planner call that makes exactly `draws` passing draws of the first fingers at
+// alpha = 1 (same draw path as both planners: non-aligned, quality(L) >= threshold, not force
+// closure) and tests one nth finger on each with a test that never accepts (new test, every
+// basis, an unreachable tolerance), mean over runs.
+double probe_draws_ms(const Object& o, double threshold, std::int64_t draws, int runs, std::uint64_t seed) {
+  std::vector<double> cpu;
+  for (int run = 0; run < runs; ++run) {
+    GraspPlannerOptions p;
+    p.wrenches = o.wrenches;
+    p.new_test.tolerance = 1e300;
+    p.quality_threshold = threshold;
+    p.alpha = 1.0;
+    p.seed = seed + static_cast<std::uint64_t>(run);
+    p.compute_quality = false;
+    p.max_nth_tests = draws;
+    p.time_budget_ms = 0.0;
+    const double c0 = thread_cpu_ms();
+    const GraspPlanResult r = plan_grasp(*o.candidates, p);
+    cpu.push_back(thread_cpu_ms() - c0);
+    if (r.status == GraspStatus::kForceClosure || r.nth_tests != draws) {
+      std::fprintf(stderr, "bench_fc: draw probe made %ld nth tests, not %ld\n", static_cast<long>(r.nth_tests),
+                   static_cast<long>(draws));
+      std::exit(1);
+    }
+  }
+  return mean_of(cpu);
+}
 
 void rapidity_tables(const Object& o, int runs, std::uint64_t seed, double budget_ms) {
   // Classic runs once per cell; every variant sees the same seeds and candidates.
@@ -476,6 +506,30 @@ void rapidity_tables(const Object& o, int runs, std::uint64_t seed, double budge
       std::printf(" %.4f | %.3f |", qn, qn / qc);
     }
     std::printf(" %.4f | %.4f | %.3f |\n", thesis[k][0], thesis[k][1], thesis[k][1] / thesis[k][0]);
+  }
+  // Why alpha = 1 rows are hard to win: every method pays for the draws of the first fingers
+  // (uniform, non-aligned, quality(L) >= Th, not force closure on their own), and at alpha = 1
+  // each draw gets one nth finger. A test that cost nothing and were as complete as qhull would
+  // still need the classic planner's passing draws per grasp D: floor = P(1) + (D - 1) x d, with
+  // P(k) the time of a call making k passing draws and d = (P(21) - P(1)) / 20 the cost of one
+  // more (each probe draw also pays one rejected new test, ~0.3 us: the floor is a hair high).
+  std::printf("\n## %s: floor at alpha = 1: time per grasp of a free test as complete as qhull (shared draws only), %d runs per probe\n",
+              o.name.c_str(), runs);
+  std::printf("| threshold | classic ms per grasp (mean) | classic passing draws per grasp D (mean) | first call P(1) ms | ms per further passing draw d | floor ms | floor / classic | ");
+  for (std::size_t v = 0; v < kVariantCount; ++v) std::printf("%s / classic (means) | ", kVariants[v].name);
+  std::printf("\n|---|---|---|---|---|---|---|");
+  for (std::size_t v = 0; v < kVariantCount; ++v) std::printf("---|");
+  std::printf("\n");
+  for (std::size_t k = 0; k < o.thresholds.size(); ++k) {
+    const double classic_ms = mean_of(classic_th[k].cpu_ms);
+    const double draws = mean_of(classic_th[k].nth_tests);
+    const double first = probe_draws_ms(o, o.thresholds[k], 1, runs, seed);
+    const double more = (probe_draws_ms(o, o.thresholds[k], 21, runs, seed) - first) / 20.0;
+    const double floor_ms = first + std::max(0.0, draws - 1.0) * more;
+    std::printf("| Th%zu | %.4f | %.2f | %.4f | %.4f | %.4f | %.1f %% | ", k, classic_ms, draws, first, more, floor_ms,
+                100 * floor_ms / classic_ms);
+    for (std::size_t v = 0; v < kVariantCount; ++v) std::printf("%.1f %% | ", 100 * mean_of(new_th[v][k].cpu_ms) / classic_ms);
+    std::printf("\n");
   }
   std::printf("\n## %s: worst ratio over the 16 rows of tables 5.5 and 5.6 (target: new <= 10 %% of classic per grasp)\n", o.name.c_str());
   std::printf("| new | worst n/c medians | worst n/c means |\n|---|---|---|\n");

@@ -111,8 +111,9 @@ TEST(NewForceClosureTest, NeverAcceptsWhatTheLpRejects) {
   EXPECT_GE(agree, total - total / 1000);
 }
 
-// The facet search that re-draws force-closure first fingers (redraw_closed_first) agrees with
-// the exact LP on random 3-finger locations of the sphere, closed and not.
+// The check that re-draws force-closure first fingers (redraw_closed_first) agrees with the exact
+// LP on random 3-finger locations of the sphere, closed and not (9 wrenches: the positive
+// dependency in pivot coordinates).
 TEST(NewForceClosureTest, FirstFingersClosureAgreesWithTheLp) {
   const Sphere& s = sphere();
   std::mt19937_64 rng(23);
@@ -132,6 +133,30 @@ TEST(NewForceClosureTest, FirstFingersClosureAgreesWithTheLp) {
   }
   EXPECT_GT(closed, 50);  // about a third of the draws on the sphere
   EXPECT_GT(open, 50);
+}
+
+// With four first fingers (a 5-finger grasp, 12 wrenches) the facet search decides it; it too
+// agrees with the exact LP.
+TEST(NewForceClosureTest, FirstFourFingersClosureByFacetsAgreesWithTheLp) {
+  const Sphere& s = sphere();
+  std::mt19937_64 rng(29);
+  std::uniform_int_distribution<int> pick(0, static_cast<int>(s.positions.rows()) - 1);
+  NewForceClosureTest test;
+  int closed = 0, open = 0;
+  for (int draw = 0; draw < 300; ++draw) {
+    const int a = pick(rng), b = pick(rng), c = pick(rng), d = pick(rng);
+    if (a == b || a == c || a == d || b == c || b == d || c == d) continue;
+    WrenchMatrix first(6, 12);
+    first << s.edges.middleCols(3 * a, 3), s.edges.middleCols(3 * b, 3), s.edges.middleCols(3 * c, 3),
+        s.edges.middleCols(3 * d, 3);
+    test.reset(first);
+    if (!test.has_bases()) continue;
+    const bool lp = lp_force_closure(first).force_closure;
+    EXPECT_EQ(test.first_fingers_closure(), lp) << a << " " << b << " " << c << " " << d;
+    (lp ? closed : open) += 1;
+  }
+  EXPECT_GT(closed, 30);
+  EXPECT_GT(open, 30);
 }
 
 }  // namespace

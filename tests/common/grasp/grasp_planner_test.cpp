@@ -76,6 +76,19 @@ TEST(GraspRandomTest, DrawsAreInRangeAndReproducible) {
   }
 }
 
+// xoshiro256** seeded by splitmix64, bit for bit: values from an independent implementation of
+// the published algorithms (Python integers), so a platform or compiler change cannot alter grasps.
+TEST(GraspRandomTest, MatchesTheReferenceGenerator) {
+  GraspRandom zero(0);
+  EXPECT_EQ(zero.next(), 0x99ec5f36cb75f2b4ULL);
+  EXPECT_EQ(zero.next(), 0xbf6e1f784956452aULL);
+  EXPECT_EQ(zero.next(), 0x1a5f849d4933e6e0ULL);
+  GraspRandom answer(42);
+  EXPECT_EQ(answer.next(), 0x15780b2e0c2ec716ULL);
+  EXPECT_EQ(answer.next(), 0x6104d9866d113a7eULL);
+  EXPECT_EQ(answer.next(), 0xae17533239e499a1ULL);
+}
+
 TEST(GraspPlannerTest, SameSeedSameGrasp) {
   const Candidates c = sphere_candidates();
   GraspPlannerOptions o;

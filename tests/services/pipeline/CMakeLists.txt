@@ -22,13 +22,14 @@ gbc_add_pipeline_test(pipeline_late_start_test 63)
 gbc_add_pipeline_test(pipeline_replay_test 64)
 gbc_add_pipeline_test(pipeline_restart_test 68)
 gbc_add_pipeline_test(pipeline_chaos_test 69)
+gbc_add_pipeline_test(pipeline_missing_input_test 72)
 
 # Properties of the discovered tests (gtest_discover_tests lists them in <target>_TESTS when ctest
 # reads its include file, which comes before this one in TEST_INCLUDE_FILES).
 set(_labels_file "${CMAKE_CURRENT_BINARY_DIR}/pipeline_test_properties.cmake")
 file(WRITE "${_labels_file}" [=[
 foreach(_t IN LISTS pipeline_equivalence_test_TESTS pipeline_bad_input_test_TESTS pipeline_late_start_test_TESTS
-                    pipeline_replay_test_TESTS pipeline_restart_test_TESTS)
+                    pipeline_replay_test_TESTS pipeline_restart_test_TESTS pipeline_missing_input_test_TESTS)
   set_tests_properties("${_t}" PROPERTIES LABELS "services;pipeline" TIMEOUT 300)
 endforeach()
 foreach(_t IN LISTS pipeline_scale_out_test_TESTS pipeline_chaos_test_TESTS)
