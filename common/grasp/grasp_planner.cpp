@@ -184,7 +184,9 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
     return out_of_time;
   };
 
-  while (!done && r.first_draws < o.max_first_draws && r.nth_tests < o.max_nth_tests && !time_up()) {
+  // The clock is read every 64 draws (a rejected draw costs ~1 us, the read a few percent of that).
+  while (!done && r.first_draws < o.max_first_draws && r.nth_tests < o.max_nth_tests &&
+         !((r.first_draws & 63) == 0 && time_up()) && !out_of_time) {
     ++r.first_draws;
     // Rand_Na_Fingers (4.4): n-1 distinct, spaced, non-aligned candidates.
     bool ok = true;
