@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <deque>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -30,6 +31,8 @@ struct ShardedWorkOptions {
   std::size_t max_pending = 1024;                         ///< entries held at most; further offers are refused (counted)
   std::size_t done_memory = 16384;                        ///< finished ids remembered, so late duplicates are ignored
   std::chrono::milliseconds adopt_after{2000};            ///< an owner idle this long after an entry was ready here lacks it (see take)
+  std::chrono::milliseconds forget_peer_after{60000};     ///< a peer silent this long is forgotten (it counted as dead after stale_after already)
+  std::size_t max_peers = 1024;                           ///< peer records kept at most; beyond, the longest-silent is forgotten (heartbeats under ever new names cannot grow memory)
 };
 
 /// The bookkeeping that lets any number of instances of one stage share a stream of requests
@@ -116,6 +119,7 @@ class ShardedWork {
                       std::optional<unsigned long long> processed = std::nullopt, const std::string& incarnation = "") {
     if (instance == options_.self) return;
     std::lock_guard<std::mutex> lock(mutex_);
+    forget_silent_peers(now, instance);
     Peer& p = peers_[instance];
     if (p.incarnation != incarnation) {  // a new process under the same name: the old one is gone
       p.incarnation = incarnation;
@@ -292,6 +296,12 @@ class ShardedWork {
     return out;
   }
 
+  /// Peer records held (live or not yet forgotten: see forget_peer_after, max_peers).
+  std::size_t peer_records() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return peers_.size();
+  }
+
   /// The live instances of the stage as this instance sees them (self included when accepting).
   std::vector<std::string> live_instances(Clock::time_point now = Clock::now()) const {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -341,6 +351,23 @@ class ShardedWork {
     std::string instance;
     std::string incarnation;
   };
+
+  // Before a heartbeat of `arriving` is recorded: drops peers silent for forget_peer_after (they
+  // are dead since stale_after; a later heartbeat under the name starts a new record, as a new
+  // incarnation would), and, should the arriving name be new with max_peers held, the longest
+  // silent. A forgotten peer's finished ids fall back to "not listed by a live peer", as they do
+  // once it is stale.
+  void forget_silent_peers(Clock::time_point now, const std::string& arriving) {
+    for (auto it = peers_.begin(); it != peers_.end();) {
+      it = now - it->second.last_heartbeat > options_.forget_peer_after ? peers_.erase(it) : std::next(it);
+    }
+    if (peers_.size() < options_.max_peers || peers_.count(arriving) != 0 || peers_.empty()) return;
+    auto oldest = peers_.begin();
+    for (auto it = peers_.begin(); it != peers_.end(); ++it) {
+      if (it->second.last_heartbeat < oldest->second.last_heartbeat) oldest = it;
+    }
+    peers_.erase(oldest);
+  }
 
   // Whether `owner` (a live peer) provably lacks `entry`: idle without a break over at least two
   // heartbeats, the latest of them adopt_after or more after the entry was ready (or expired)

@@ -281,6 +281,39 @@ TEST(ShardedWork, RelistsADoneRequestAsFinishedOnce) {
   EXPECT_TRUE(w.relist_finished("r1", t0 + std::chrono::seconds(11))) << "may be listed again after the window";
 }
 
+// Heartbeats under ever new instance names (a misbehaving or forged peer) do not grow the peer
+// records without bound: silent ones are forgotten after forget_peer_after, and at max_peers the
+// longest silent makes room; a live peer keeps its record and its claims throughout.
+TEST(ShardedWork, ForgetsSilentPeersAndBoundsItsPeerRecords) {
+  ShardedWorkOptions o = options("a");
+  o.max_peers = 8;
+  o.forget_peer_after = std::chrono::milliseconds(5000);
+  Work a(o, [](const int& v) { return v > 0; });
+  a.set_accepting(true);
+  const auto t0 = Clock::now();
+  std::string owned_by_b;
+  for (int i = 0; owned_by_b.empty(); ++i) {
+    const std::string id = "req-" + std::to_string(i);
+    if (rendezvous_owner({"a", "b"}, id) == 1) owned_by_b = id;
+  }
+  offer(a, owned_by_b, 1, t0 + std::chrono::hours(1));
+  for (int i = 0; i < 100; ++i) {
+    const auto now = t0 + std::chrono::milliseconds(10 * i);
+    a.peer_heartbeat("b", true, {owned_by_b}, {}, now, 0, "1@host");  // b is alive and working on it
+    a.peer_heartbeat("forged-" + std::to_string(i), false, {}, {}, now, 0, "x");
+    EXPECT_LE(a.peer_records(), 8u) << i;
+  }
+  const auto late = t0 + std::chrono::milliseconds(990);
+  EXPECT_FALSE(a.take(late)) << "b's claim survived the flood";
+  // Everyone falls silent: past forget_peer_after only the next sender is held.
+  a.peer_heartbeat("c", false, {}, {}, late + std::chrono::milliseconds(6000), 0, "2@host");
+  EXPECT_EQ(a.peer_records(), 1u);
+  // b's record is gone with its claim (it was dead since stale_after anyway): a takes the work.
+  const auto item = a.take(late + std::chrono::milliseconds(6000));
+  ASSERT_TRUE(item);
+  EXPECT_EQ(item->id, owned_by_b);
+}
+
 TEST(ShardedWork, RefusesAnEmptyName) {
   try {
     Work w(ShardedWorkOptions{}, [](const int&) { return true; });
