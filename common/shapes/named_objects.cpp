@@ -179,4 +179,32 @@ SyntheticObject make_named_object(const std::string& name, const SyntheticObject
   return make_superquadric_assembly(entry.name, std::move(parts), std::move(names), resolved);
 }
 
+SyntheticObject make_named_object_at_resolution(const std::string& name, double factor,
+                                                const SyntheticObjectOptions& options) {
+  if (!(factor > 0.0) || !std::isfinite(factor)) {
+    throw std::invalid_argument("make_named_object_at_resolution: factor must be finite and > 0, got " +
+                                std::to_string(factor));
+  }
+  if (!find_entry(name).parts) {
+    throw std::invalid_argument("make_named_object_at_resolution: " + name + " is a fixed mesh, its resolution cannot change");
+  }
+  const SyntheticObject base = make_named_object(name);
+  const Eigen::MatrixXd& v = base.mesh.vertices();
+  const Eigen::MatrixXi& f = base.mesh.faces();
+  double edges = 0.0;
+  for (Eigen::Index i = 0; i < f.rows(); ++i) {
+    for (int k = 0; k < 3; ++k) edges += (v.row(f(i, k)) - v.row(f(i, (k + 1) % 3))).norm();
+  }
+  const double target = factor * base.mesh.num_vertices();
+  SyntheticObjectOptions resolved = options;
+  resolved.target_vertices = 0;
+  resolved.cell_size = edges / (3.0 * static_cast<double>(f.rows())) / std::sqrt(factor);
+  SyntheticObject object = make_named_object(name, resolved);
+  for (int i = 0; i < 2 && std::abs(object.mesh.num_vertices() / target - 1.0) > 0.1; ++i) {
+    resolved.cell_size *= std::sqrt(object.mesh.num_vertices() / target);
+    object = make_named_object(name, resolved);
+  }
+  return object;
+}
+
 }  // namespace gbc

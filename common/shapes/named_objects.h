@@ -51,4 +51,15 @@ std::string describe_named_object(const std::string& name);
 /// @throws std::invalid_argument on an unknown name, listing the known ones, or on invalid options.
 SyntheticObject make_named_object(const std::string& name, const SyntheticObjectOptions& options = {});
 
+/// The named object meshed at about `factor` times its default vertex count (within 10 % when
+/// the mesher allows). target_vertices alone does not coarsen objects with thin parts (the mesher
+/// keeps min_cells_across cells across the thinnest part), so the grid cell is set: the default
+/// mesh's mean edge length / sqrt(factor), corrected twice at most from the count it gave
+/// (count ~ 1 / cell^2). Noise options apply as in make_named_object.
+/// @param factor > 0, e.g. 0.5 for half and 2 for double resolution.
+/// @throws std::invalid_argument for sphere_762 (a fixed mesh), an unknown name, factor <= 0 or
+///         not finite, or invalid options.
+SyntheticObject make_named_object_at_resolution(const std::string& name, double factor,
+                                                const SyntheticObjectOptions& options = {});
+
 }  // namespace gbc

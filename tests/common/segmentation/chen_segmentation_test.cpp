@@ -54,38 +54,12 @@ TEST(ChenSegmentation, UnchangedUnderRotationAndScaling) {
   }
 }
 
-double mean_edge_length(const Eigen::MatrixXd& v, const Eigen::MatrixXi& f) {
-  double sum = 0.0;
-  for (int i = 0; i < f.rows(); ++i) {
-    for (int k = 0; k < 3; ++k) sum += (v.row(f(i, k)) - v.row(f(i, (k + 1) % 3))).norm();
-  }
-  return sum / (3.0 * static_cast<double>(f.rows()));
-}
-
-// The object remeshed to about `factor` times its default vertex count. target_vertices alone does
-// not coarsen objects with thin parts (the mesher keeps min_cells_across cells across the thinnest
-// part: the mug, screwdriver, spoon, pan and wine glass came back at their default resolution), so
-// the cell size is set, corrected twice at most from the count it gave (count ~ 1 / cell^2).
-SyntheticObject remeshed(const std::string& name, double factor, int base_vertices, double base_edge) {
-  const double target = factor * base_vertices;
-  SyntheticObjectOptions options;
-  options.cell_size = base_edge / std::sqrt(factor);
-  SyntheticObject o = make_named_object(name, options);
-  for (int i = 0; i < 2 && std::abs(o.mesh.num_vertices() / target - 1.0) > 0.1; ++i) {
-    options.cell_size *= std::sqrt(o.mesh.num_vertices() / target);
-    o = make_named_object(name, options);
-  }
-  return o;
-}
-
 TEST(ChenSegmentation, UnchangedAtHalfAndDoubleResolution) {
   for (const std::string& name : list_named_objects()) {
     if (name == "sphere_762") continue;  // fixed UV sphere: resolution options do not apply
-    const SyntheticObject base = make_named_object(name);
-    const int n = base.mesh.num_vertices();
-    const double edge = mean_edge_length(base.mesh.vertices(), base.mesh.faces());
+    const int n = make_named_object(name).mesh.num_vertices();
     for (double factor : {0.5, 2.0}) {
-      const SyntheticObject o = remeshed(name, factor, n, edge);
+      const SyntheticObject o = make_named_object_at_resolution(name, factor);
       const std::string what = name + " x" + std::to_string(factor) + " resolution";
       ASSERT_NEAR(o.mesh.num_vertices(), factor * n, 0.15 * factor * n) << what << ": not remeshed";
       expect_ground_truth(what, o.mesh.vertices(), o.mesh.faces(), o);

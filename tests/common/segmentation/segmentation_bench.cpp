@@ -112,9 +112,7 @@ int main(int argc, char** argv) {
       row(name.c_str(), "rot+x1000", rotated * 1000.0, f, o.vertex_labels, truth_parts);
       if (name == "sphere_762") continue;
       for (double factor : {0.5, 2.0}) {
-        SyntheticObjectOptions opt;
-        opt.target_vertices = static_cast<int>(factor * o.mesh.num_vertices());
-        const SyntheticObject r = make_named_object(name, opt);
+        const SyntheticObject r = make_named_object_at_resolution(name, factor);
         row(name.c_str(), factor < 1 ? "half-res" : "double-res", r.mesh.vertices(), r.mesh.faces(),
             r.vertex_labels, truth_parts);
       }

@@ -105,6 +105,23 @@ TEST(NamedObjects, GenerationIsDeterministic) {
   EXPECT_EQ(a.vertex_labels, b.vertex_labels);
 }
 
+// The mug's thin handle caps the cell, so target_vertices cannot halve it; the cell size can.
+TEST(NamedObjects, AtResolutionHalvesAndDoublesEvenWithThinParts) {
+  const int n = default_object("mug").mesh.num_vertices();
+  for (double factor : {0.5, 2.0}) {
+    const SyntheticObject o = make_named_object_at_resolution("mug", factor);
+    EXPECT_NEAR(o.mesh.num_vertices(), factor * n, 0.1 * factor * n) << factor;
+    EXPECT_EQ(o.part_names, default_object("mug").part_names);
+  }
+  try {
+    make_named_object_at_resolution("sphere_762", 0.5);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("sphere_762 is a fixed mesh"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(make_named_object_at_resolution("mug", 0.0), std::invalid_argument);
+}
+
 TEST(NamedObjects, UnknownNameListsTheKnownOnes) {
   try {
     make_named_object("teapot");
