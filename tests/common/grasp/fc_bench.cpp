@@ -344,7 +344,7 @@ void completeness(Object& o, int triples, std::uint64_t seed, bool print_simplex
   std::printf("| new, normal + edges, all bases | %.4f | %.4f | %.4f | %.5f | %.5f |\n", se.median, se.p95, se.mean, se.median / sh.median, se.p95 / sh.p95);
   std::printf("| new, normal wrench, best basis | %.4f | %.4f | %.4f | %.5f | %.5f |\n", sb.median, sb.p95, sb.mean, sb.median / sh.median, sb.p95 / sh.p95);
   std::printf("| new set-up per 3 fingers (reset: elimination, Best_Basis) | %.3f | %.3f | %.3f | %.4f | %.4f |\n", ss.median, ss.p95, ss.mean, ss.median / sh.median, ss.p95 / sh.p95);
-  std::printf("| are the 3 fingers force closure? (facet search, per 3 fingers) | %.3f | %.3f | %.3f | %.4f | %.4f |\n", sq.median, sq.p95, sq.mean, sq.median / sh.median, sq.p95 / sh.p95);
+  std::printf("| are the 3 fingers force closure? (positive dependency, then the first facet of an open draw; per 3 fingers) | %.3f | %.3f | %.3f | %.4f | %.4f |\n", sq.median, sq.p95, sq.mean, sq.median / sh.median, sq.p95 / sh.p95);
 }
 
 // One planner configuration of the rapidity tables.
