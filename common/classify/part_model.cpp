@@ -51,7 +51,7 @@ Eigen::MatrixXd sample_triangles(const Eigen::Ref<const Eigen::MatrixXd>& vertic
 }
 
 Superquadric bound_to_points(const Superquadric& superquadric, const Eigen::Ref<const Eigen::MatrixXd>& points,
-                             double size_bound) {
+                             double size_bound, double open_end_factor) {
   if (points.rows() < 1 || points.cols() != 3 || !(size_bound > 0.0)) {
     throw std::invalid_argument("bound_to_points: need n x 3 points (n >= 1) and size_bound > 0, got " +
                                 std::to_string(points.rows()) + " x " + std::to_string(points.cols()) +
@@ -69,6 +69,7 @@ Superquadric bound_to_points(const Superquadric& superquadric, const Eigen::Ref<
   SuperquadricParameters p = superquadric.parameters();
   // A half-range of zero (coplanar points along that axis) still leaves a positive size.
   const Eigen::Vector3d half = (0.5 * (hi - lo)).cwiseMax(1e-6 * p.size.maxCoeff());
+  if (open_end_factor > 0.0 && p.size.z() > open_end_factor * half.z()) p.e1 = 0.1;
   p.size = p.size.cwiseMin(size_bound * half);
   return Superquadric(p);
 }
@@ -117,7 +118,7 @@ std::vector<PartModel> model_mesh_parts(const Eigen::Ref<const Eigen::MatrixXd>&
     m.points = static_cast<int>(points.rows());
     m.fit = fit_superquadric(points, fit);
     m.coded = m.fit.status == SuperquadricFitStatus::kOk && options.size_bound > 0.0 && points.rows() > 0
-                  ? bound_to_points(m.fit.superquadric, points, options.size_bound)
+                  ? bound_to_points(m.fit.superquadric, points, options.size_bound, options.open_end_factor)
                   : m.fit.superquadric;
     models.push_back(std::move(m));
   }

@@ -20,6 +20,10 @@ struct PartModelOptions {
   /// The coded size a_i is at most this times the half-range of the fitted points along the
   /// superquadric's canonical axis i (see bound_to_points); <= 0: sizes as fitted.
   double size_bound = 1.1;
+  /// A fitted a3 beyond this times the points' half-range along z is a part cut open at both
+  /// ends (a stem between foot and bowl): its end profile e1 is not seen and is coded as the
+  /// flat cut it is, e1 = 0.1 (see bound_to_points); <= 0: e1 as fitted.
+  double open_end_factor = 2.0;
 };
 
 /// One mesh part's model: the fit and the superquadric that is coded.
@@ -44,10 +48,14 @@ Eigen::MatrixXd sample_triangles(const Eigen::Ref<const Eigen::MatrixXd>& vertic
 /// there are points: a flat cap or a thin shaft is matched as well by a superquadric ten times
 /// larger whose surface passes through the same points, and its size is not the part's. The
 /// bound codes the extent the part shows; fits whose sizes the points span are unchanged.
+/// With open_end_factor > 0, a fitted a3 beyond open_end_factor x the points' half-range along
+/// z also sets e1 = 0.1: the fit closes the part far outside its points, so its e1 (how the
+/// surface closes towards +-a3) is unconstrained - an open tube is fitted as well with e1 0.1 as
+/// with 1.9 - and the part ends where the segmentation cut it, flat.
 /// @param points n x 3 world points (n >= 1), m.  @param size_bound > 0.
 /// @throws std::invalid_argument if points is empty or not n x 3, or size_bound <= 0.
 Superquadric bound_to_points(const Superquadric& superquadric, const Eigen::Ref<const Eigen::MatrixXd>& points,
-                             double size_bound);
+                             double size_bound, double open_end_factor = 0.0);
 
 /// The models of every part of a labelled mesh: part p is the faces whose label is p, sampled
 /// (options.surface_samples) or, with samples <= 0 or a part without faces, its vertices

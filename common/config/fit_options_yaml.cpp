@@ -33,6 +33,7 @@ void fit_fields(Visitor& v, Options& o) {
   v.integer("bend_axes", o.bend_axes, 1, 3);
   v.number("arc_gamma", o.arc_gamma, NumberRange::at_least(0.0));
   v.boolean("switch_candidates", o.switch_candidates);
+  v.number("symmetry_axis_tolerance", o.symmetry_axis_tolerance, NumberRange::finite());
   v.boolean("fit_tapering", o.fit_tapering);
   v.boolean("fit_bending", o.fit_bending);
   v.number("min_relative_gain", o.min_relative_gain, NumberRange::between(0.0, false, 1.0, true));

@@ -37,6 +37,7 @@ fitter:                                 # SuperquadricFitOptions (common/superqu
   bend_axes: 1                          # bending is tried on this many axis choices (best tapered/rigid scores first), [1, 3]
   arc_gamma: 0.6                        # rad; a parabola bend estimate beyond this angle adds a start from a fitted circle, >= 0
   switch_candidates: true               # also try the e2-dual of the best rigid start (Liu et al., CVPR 2022)
+  symmetry_axis_tolerance: 0.25         # a rigid result keeps z on the symmetry axis if within this fraction of the best residual (one shape, one parametrisation); < 0: off
   fit_tapering: true                    # stage 2: free kx, ky
   fit_bending: true                     # stage 3: free k, alpha (with tapering)
   min_relative_gain: 0.15               # a deformation is kept only if it lowers the trimmed residual by >= this fraction..., [0, 1)

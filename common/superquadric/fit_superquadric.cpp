@@ -111,6 +111,20 @@ SuperquadricParameters moment_start(const Eigen::Matrix3Xd& points, const Princi
   return p;
 }
 
+// The principal axis (0-2) whose extent (the moment starts' a3) stands out from the other
+// two by the larger ratio: the long axis of a stick, the short one of a disc. A body of
+// revolution has its axis there, and the generator's and the thesis' parts have z on it.
+int symmetry_axis(const std::array<SuperquadricParameters, 3>& starts) {
+  std::array<int, 3> order{0, 1, 2};
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return starts[static_cast<size_t>(a)].size.z() < starts[static_cast<size_t>(b)].size.z();
+  });
+  const double lo = starts[static_cast<size_t>(order[0])].size.z();
+  const double mid = starts[static_cast<size_t>(order[1])].size.z();
+  const double hi = starts[static_cast<size_t>(order[2])].size.z();
+  return hi * lo >= mid * mid ? order[2] : order[0];  // hi / mid >= mid / lo
+}
+
 // The e2-dual: the cross-section turned by 45 degrees, square <-> diamond (Liu et al. 2022).
 SuperquadricParameters e2_dual(const SuperquadricParameters& p) {
   SuperquadricParameters d = p;
@@ -318,25 +332,48 @@ SuperquadricFitResult fit_superquadric(const Eigen::Ref<const Eigen::MatrixXd>& 
     return c;  // best first
   };
 
-  // Stage 1: rigid, z on each principal axis, then the e2-dual of the best.
-  std::vector<Candidate> rigid = explore_race({moment_start(all, frame, 0), moment_start(all, frame, 1), moment_start(all, frame, 2)},
-                                              false, false, SuperquadricModel::kRigid, 2);
-  const auto best_rigid_it = rigid.begin();
-  if (o.switch_candidates) {
-    const Candidate dual = explore(e2_dual(best_rigid_it->parameters), false, false, SuperquadricModel::kRigid);
-    if (dual.score < best_rigid_it->score) *best_rigid_it = dual;
-  }
-  Candidate best = *std::min_element(rigid.begin(), rigid.end(), better);
-  const auto pays = [&](const Candidate& complex, const Candidate& simple) {
-    return complex.score <= (1.0 - o.min_relative_gain) * simple.score &&
-           simple.score - complex.score >= o.min_absolute_gain * diagonal;
-  };
   // The noise floor: a model whose trimmed residual is already at the floor leaves nothing for
   // a deformation to explain (below min_absolute_gain x diagonal no deformation can pay anyway).
   const bool deform = o.fit_tapering || o.fit_bending;
   result.noise = deform || o.noise_floor_factor > 0.0 ? estimate_noise(refine_cloud, o.noise_queries, o.noise_neighbours) : 0.0;
   const double floor_score = std::max(o.noise_floor_factor * result.noise, o.min_absolute_gain * diagonal);
   const auto at_floor = [&](const Candidate& c) { return o.noise_floor_factor > 0.0 && c.score <= floor_score; };
+
+  // Stage 1: rigid, z on each principal axis, then the e2-dual of the best.
+  const std::array<SuperquadricParameters, 3> rigid_starts{moment_start(all, frame, 0), moment_start(all, frame, 1),
+                                                           moment_start(all, frame, 2)};
+  const bool prefer_axis = o.symmetry_axis_tolerance >= 0.0;
+  const int axis = symmetry_axis(rigid_starts);
+  std::vector<Candidate> rigid = explore_race({rigid_starts.begin(), rigid_starts.end()}, false, false,
+                                              SuperquadricModel::kRigid, 2);
+  const auto best_rigid_it = rigid.begin();  // rigid is sorted, best first
+  if (o.switch_candidates) {
+    const Candidate dual = explore(e2_dual(best_rigid_it->parameters), false, false, SuperquadricModel::kRigid);
+    if (dual.score < best_rigid_it->score) *best_rigid_it = dual;
+  }
+  Candidate best = *std::min_element(rigid.begin(), rigid.end(), better);
+  // The rigid model kept if no deformation pays: the best fit whose z lies along the symmetry
+  // axis (within ~25 degrees, wherever it started) when its residual is within the tolerance
+  // of the best, or at the noise floor, where the data cannot tell them apart either (an open
+  // tube, e.g. a stem cut from its foot and bowl, is matched as well by a long body across z
+  // as by one along z). The deformation stages start from the best fit as without it.
+  Candidate rigid_kept = best;
+  if (prefer_axis) {
+    const auto along = [&](const Candidate& c) {
+      return std::abs(c.parameters.rotation.col(2).dot(frame.axes.col(axis))) >= 0.9;
+    };
+    auto on_axis = std::find_if(rigid.begin(), rigid.end(), along);
+    if (on_axis == rigid.end()) {  // the start on the axis lost the race: run it to the end
+      rigid.push_back(explore(rigid_starts[static_cast<size_t>(axis)], false, false, SuperquadricModel::kRigid));
+      on_axis = along(rigid.back()) ? rigid.end() - 1 : rigid.end();
+    }
+    const double tie = std::max((1.0 + o.symmetry_axis_tolerance) * best.score, floor_score);
+    if (on_axis != rigid.end() && on_axis->score <= tie) rigid_kept = *on_axis;
+  }
+  const auto pays = [&](const Candidate& complex, const Candidate& simple) {
+    return complex.score <= (1.0 - o.min_relative_gain) * simple.score &&
+           simple.score - complex.score >= o.min_absolute_gain * diagonal;
+  };
 
   // Stage 2 and 3: deformations along each axis choice of the best rigid fit.
   std::array<Candidate, 3> per_axis;
@@ -381,6 +418,8 @@ SuperquadricFitResult fit_superquadric(const Eigen::Ref<const Eigen::MatrixXd>& 
     const Candidate best_bend = explore_race(starts, true, true, SuperquadricModel::kBent, 2)[0];
     if (pays(best_bend, best)) best = best_bend;
   }
+
+  if (best.model == SuperquadricModel::kRigid) best = rigid_kept;
 
   // Final refinement on all points with the kept model's freedoms.
   const bool taper = best.model != SuperquadricModel::kRigid;

@@ -21,6 +21,10 @@ struct SuperquadricFitOptions {
   int bend_axes = 1;              ///< bending is tried on this many axis choices (best tapered/rigid scores first), 1-3
   double arc_gamma = 0.6;         ///< a parabola bend estimate beyond this angle (rad) adds a start from a fitted circle
   bool switch_candidates = true;  ///< also try the e2-dual of the best rigid start (Liu et al., CVPR 2022)
+  /// A rigid result has z on the points' symmetry axis (the principal axis whose extent stands
+  /// out: a stick's long one, a disc's short one) if that fit's trimmed residual is within this
+  /// fraction of the best rigid fit's, or at the noise floor: one shape, one parametrisation; < 0: off.
+  double symmetry_axis_tolerance = 0.25;
   bool fit_tapering = true;       ///< stage 2: free kx, ky
   bool fit_bending = true;        ///< stage 3: free k, alpha (with tapering)
   double min_relative_gain = 0.15;  ///< a deformation is kept only if it lowers the trimmed residual by >= this fraction ...
@@ -50,6 +54,14 @@ struct SuperquadricFitOptions {
 /// 3. Candidate switching: the best rigid fit's e2-dual (turned 45 degrees about z, e2 -> 2 - e2,
 ///    a1, a2 scaled by 2^((1 - e2)/2)) is refitted and kept if better: it escapes the
 ///    square-versus-diamond local minimum. Axis permutations are covered by the three starts.
+/// 3b. Canonical axis: a thin tube cut open at both ends (a glass stem between foot and bowl)
+///    is matched as well by a long round-ended body lying across z (length in a1) as by a
+///    cylinder along z, and which of the three starts wins depends on the points; the
+///    classifier's code then puts the same stick in two distant places. If the kept model is
+///    rigid, it is the best fit with z on the symmetry axis (that start is run to the end if it
+///    lost the race) when its trimmed residual is within symmetry_axis_tolerance of the best or
+///    at the noise floor (5.): the generator's and the thesis' form. The deformation stages
+///    still start from, and are judged against, the best rigid fit.
 /// 4. Staged freeing on each of the three axis choices: tapering (kx, ky), then bending with
 ///    tapering on the bend_axes best ones, from straight (k = 0, free to cross 0) and from a
 ///    parabola fitted to the points' lateral offset against z (k, alpha, arc middle), plus one

@@ -10,9 +10,12 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <memory>
 
+#include "classify/mesh_handle.h"
 #include "classify/training_archetypes.h"
 #include "classify/training_features.h"
+#include "shapes/synthetic_object.h"
 
 namespace gbc {
 namespace {
@@ -137,6 +140,69 @@ TEST(HandleClassifier, HeldOutMultiPartObjects) {
 TEST(HandleClassifier, DISABLED_HeldOutMultiPartObjectsOpenCases) {
   for (const std::string name : {"wine_glass", "champagne_flute", "claw_hammer"}) {
     EXPECT_EQ(held_out_right(name), 20) << name;
+  }
+}
+
+// The committed model, loaded once (nullptr when the source tree has none).
+const HandleClassifier* committed_model() {
+  static const std::unique_ptr<HandleClassifier> model = []() -> std::unique_ptr<HandleClassifier> {
+    const std::string path = std::string(GBC_SOURCE_DIR) + "/common/classify/model/handle_model.yml";
+    if (!std::ifstream(path)) return nullptr;
+    return std::make_unique<HandleClassifier>(HandleClassifier::load(path));
+  }();
+  return model.get();
+}
+
+// The held-out variants (20, seed 2024 as above) through the product path with the committed
+// model: meshed as the training objects are (TrainingFeatureOptions::target_vertices), then
+// find_mesh_handle (segment -> fit each part -> code -> tournament). A hit when most vertices
+// of the chosen part belong to the generator's grasped part.
+int held_out_right_through_pipeline(const HandleClassifier& model, const std::string& name) {
+  SyntheticObjectOptions gen;
+  gen.target_vertices = TrainingFeatureOptions{}.target_vertices;
+  int right = 0;
+  for (int v = 1; v <= 20; ++v) {
+    const LabelledObjectSpec s = make_held_out_object(name, v, 2024);
+    const SyntheticObject o = make_superquadric_assembly(s.category, s.parts, s.part_names, gen);
+    const MeshHandle h = find_mesh_handle(o.mesh.vertices(), o.mesh.faces(), model);
+    std::map<int, int> votes;  // generator label -> vertices of the chosen part
+    for (Eigen::Index i = 0; i < o.vertex_labels.size(); ++i) {
+      if (h.segmentation.vertex_labels(i) == h.choice.handle) ++votes[o.vertex_labels(i)];
+    }
+    int label = -1, most = 0;
+    for (const auto& [l, count] : votes) {
+      if (count > most) {
+        most = count;
+        label = l;
+      }
+    }
+    right += label == s.grasped ? 1 : 0;
+  }
+  return right;
+}
+
+// Thesis 5.1.2 with the shipped model (what `gbc handle` and the services use), not the
+// ground-truth network of HeldOutMultiPartObjects. (The segmenter gives the brandy glass with
+// stem two parts, not three, in every variant; the chosen one is mostly bowl.)
+TEST(HandleClassifier, CommittedModelFindsHeldOutHandlesThroughThePipeline) {
+  const HandleClassifier* model = committed_model();
+  if (model == nullptr) GTEST_SKIP() << "no committed model";
+  for (const std::string name : {"brandy_glass_with_stem"}) {
+    EXPECT_EQ(held_out_right_through_pipeline(*model, name), 20) << name;
+  }
+}
+
+// Not yet through the pipeline (committed model): wine glass 13 / 20, champagne flute 8, tapered
+// mug 19, knife with bolster 17, claw hammer 13 (before the fitter put z on the symmetry axis of
+// rigid parts and open ends were coded flat: 3, 0, 19, 17, 13). The stems are now coded as z
+// cylinders like the training sticks, but in the failing glasses the network prefers the bowl.
+// Open item of issue 5.
+TEST(HandleClassifier, DISABLED_CommittedModelFindsHeldOutHandlesThroughThePipelineOpenCases) {
+  const HandleClassifier* model = committed_model();
+  if (model == nullptr) GTEST_SKIP() << "no committed model";
+  for (const std::string name :
+       {"wine_glass", "champagne_flute", "tapered_mug", "knife_with_bolster", "claw_hammer"}) {
+    EXPECT_EQ(held_out_right_through_pipeline(*model, name), 20) << name;
   }
 }
 

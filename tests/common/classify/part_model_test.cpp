@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "classify/part_code.h"
 #include "classify/training_archetypes.h"
 #include "shapes/synthetic_object.h"
 #include "superquadric/superquadric_sampling.h"
@@ -63,6 +66,31 @@ TEST(PartModel, BoundToPointsShrinksSizesThePointsDoNotShow) {
   EXPECT_DOUBLE_EQ(b.size().z(), 0.002);
   EXPECT_THROW(bound_to_points(wide, Eigen::MatrixXd(0, 3), 1.1), std::invalid_argument);
   EXPECT_THROW(bound_to_points(wide, cap, 0.0), std::invalid_argument);
+}
+
+TEST(PartModel, BoundToPointsCodesAnOpenTubeWithFlatEnds) {
+  // A tube of 5 mm radius and 12 cm shown by points, fitted by a round-ended body 20 times as
+  // long (its ends far outside the points: e1 unseen): coded as a cylinder, length in a3.
+  SuperquadricParameters q;
+  q.size = Eigen::Vector3d(0.005, 0.005, 1.2);
+  q.e1 = 1.4;
+  const Superquadric fitted(q);
+  Eigen::MatrixXd tube(400, 3);
+  for (int i = 0; i < 400; ++i) {
+    const double t = 2.0 * M_PI * (i % 20) / 20.0, z = -0.06 + 0.12 * (i / 20) / 19.0;
+    tube.row(i) << 0.005 * std::cos(t), 0.005 * std::sin(t), z;
+  }
+  const Superquadric open = bound_to_points(fitted, tube, 1.1, 2.0);
+  EXPECT_EQ(open.e1(), 0.1);
+  EXPECT_LE(open.size().z(), 1.1 * 0.06 + 1e-12);
+  EXPECT_EQ(classify_shape(open), SuperquadricShape::kCylinder);
+  const Eigen::MatrixXd code = code_parts({open});
+  EXPECT_EQ(code(kCodeA3, 0), 1.0);  // the length stays the z size
+  // Off (factor 0, the default of the function), or a fit whose ends the points nearly reach
+  // (a3 1.5 x their half-range < 2 x): e1 as fitted.
+  EXPECT_EQ(bound_to_points(fitted, tube, 1.1).e1(), 1.4);
+  q.size.z() = 0.09;
+  EXPECT_EQ(bound_to_points(Superquadric(q), tube, 1.1, 2.0).e1(), 1.4);
 }
 
 TEST(PartModel, ModelsEveryPartOfALabelledMesh) {

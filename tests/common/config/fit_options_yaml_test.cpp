@@ -41,6 +41,7 @@ race_iterations: 0
 bend_axes: 2
 arc_gamma: 0.7
 switch_candidates: false
+symmetry_axis_tolerance: -1
 fit_tapering: false
 fit_bending: false
 min_relative_gain: 0.2
@@ -64,6 +65,7 @@ seed: 4294967295
   e.bend_axes = 2;
   e.arc_gamma = 0.7;
   e.switch_candidates = false;
+  e.symmetry_axis_tolerance = -1.0;
   e.fit_tapering = false;
   e.fit_bending = false;
   e.min_relative_gain = 0.2;

@@ -53,6 +53,7 @@ inline void expect_equal(const SuperquadricFitOptions& a, const SuperquadricFitO
   EXPECT_EQ(a.bend_axes, b.bend_axes);
   EXPECT_EQ(a.arc_gamma, b.arc_gamma);
   EXPECT_EQ(a.switch_candidates, b.switch_candidates);
+  EXPECT_EQ(a.symmetry_axis_tolerance, b.symmetry_axis_tolerance);
   EXPECT_EQ(a.fit_tapering, b.fit_tapering);
   EXPECT_EQ(a.fit_bending, b.fit_bending);
   EXPECT_EQ(a.min_relative_gain, b.min_relative_gain);

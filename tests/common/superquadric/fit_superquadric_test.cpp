@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "superquadric/fit_superquadric_solina.h"
 #include "superquadric/superquadric_parameter_error.h"
@@ -138,6 +139,40 @@ TEST(FitSuperquadric, RecoversTheMugHandleBentThroughAHalfTurn) {
   EXPECT_LT(e.size, 0.01);
   EXPECT_LT(e.bend_angle, 0.02);
   EXPECT_LT(fit.residual, 1e-5);
+}
+
+// A thin stick cut open at both ends (a glass stem between foot and bowl: the tube without its
+// caps) is matched as well by a long round-ended body lying across z as by a cylinder along z;
+// symmetry_axis_tolerance makes the fit the generator's form, z along the stick, length in a3.
+// Without it (< 0) the axis follows whichever start wins: 1 of these 12 poses along z.
+TEST(FitSuperquadric, PutsZAlongAnOpenThinTube) {
+  std::mt19937 rng(5);
+  const int poses = 12;
+  int along_without = 0;
+  for (int pose = 0; pose < poses; ++pose) {
+    SuperquadricParameters p = make({0.005, 0.005, 0.06}, 0.1, 1.0, 0, 0, 0, 0);
+    p.rotation = random_rotation(rng);
+    p.translation = Eigen::Vector3d(0.1, -0.2, 0.3);
+    const Superquadric truth(p);
+    const Eigen::MatrixXd all = sample_superquadric_surface(truth, 4000, 3 + pose);
+    std::vector<Eigen::Index> tube;
+    for (Eigen::Index i = 0; i < all.rows(); ++i) {
+      if (std::abs(truth.world_to_canonical(all.row(i).transpose()).z()) < 0.8 * 0.06) tube.push_back(i);
+    }
+    Eigen::MatrixXd points(static_cast<Eigen::Index>(tube.size()), 3);
+    for (size_t i = 0; i < tube.size(); ++i) points.row(static_cast<Eigen::Index>(i)) = all.row(tube[i]);
+    const SuperquadricFitResult fit = fit_superquadric(points);
+    ASSERT_EQ(fit.status, SuperquadricFitStatus::kOk);
+    EXPECT_GT(std::abs(fit.superquadric.rotation().col(2).dot(p.rotation.col(2))), 0.99) << "pose " << pose;
+    EXPECT_EQ(fit.superquadric.size().maxCoeff(), fit.superquadric.size().z()) << "pose " << pose;
+    EXPECT_LT(fit.superquadric.size().x(), 0.006) << "pose " << pose;
+    EXPECT_LT(fit.superquadric.size().y(), 0.006) << "pose " << pose;
+    SuperquadricFitOptions off;
+    off.symmetry_axis_tolerance = -1.0;
+    const SuperquadricFitResult free = fit_superquadric(points, off);
+    if (std::abs(free.superquadric.rotation().col(2).dot(p.rotation.col(2))) > 0.99) ++along_without;
+  }
+  EXPECT_LT(along_without, poses);  // the case is one the preference decides
 }
 
 TEST(FitSuperquadric, EstimatesTheNoiseOfThePoints) {
