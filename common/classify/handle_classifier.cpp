@@ -78,7 +78,8 @@ HandleClassifier HandleClassifier::train(const std::vector<TwoPartExample>& exam
   net->setTrainMethod(cv::ml::ANN_MLP::BACKPROP, options.learning_rate, options.momentum);
   net->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, options.max_epochs,
                                         options.epsilon));
-  // Weights and the back-propagation sample order come from cv::theRNG() (thread-local).
+  // OpenCV 4.6 draws the weights and the sample order from ANN_MLP's own fixed generator; theRNG
+  // is set for versions that use it (HandleClassifierOptions::seed).
   cv::theRNG().state = options.seed;
   net->train(cv::ml::TrainData::create(samples, cv::ml::ROW_SAMPLE, responses));
   if (!net->isTrained()) throw std::runtime_error("HandleClassifier::train: OpenCV did not train the network");

@@ -27,7 +27,11 @@ struct HandleClassifierOptions {
   double momentum = 0.1;         ///< back-propagation momentum (OpenCV bpMomentScale)
   int max_epochs = 1500;         ///< passes over the training pairs at most
   double epsilon = 1e-7;         ///< stop when the error changes by less than this between epochs
-  std::uint64_t seed = 1;        ///< cv::theRNG() state before training: weights and sample order
+  /// The cross-validation fold shuffle (cross_validate), and cv::theRNG() before training.
+  /// OpenCV 4.6's ANN_MLP draws its initial weights and back-propagation order from a generator
+  /// of its own with a fixed state, so the network does not depend on this seed (seeds 1, 2 and
+  /// 12345 give identical outputs); it depends on the examples and their order only.
+  std::uint64_t seed = 1;
 };
 
 /// One comparison of the tournament: parts a and b met, `winner` went on.
@@ -54,8 +58,8 @@ struct HandleChoice {
 /// changes the answer. Value type (shares the immutable trained network).
 class HandleClassifier {
  public:
-  /// Trains on both orders of every example (2 x examples.size() rows), after setting
-  /// cv::theRNG().state = options.seed: the same examples and options give the same network.
+  /// Trains on both orders of every example (2 x examples.size() rows): the same examples in the
+  /// same order with the same options give the same network (see HandleClassifierOptions::seed).
   /// @throws std::invalid_argument on no examples, a non-finite code, grasped not 0/1, or
   ///         options out of range (hidden_units < 1, learning_rate <= 0, momentum < 0,
   ///         max_epochs < 1, epsilon < 0); the message names the value.
