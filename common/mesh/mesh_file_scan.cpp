@@ -538,8 +538,11 @@ void scan_ply(const std::string& path, std::string_view bytes, const MeshFileLim
           continue;
         }
         if (!values.next(p.count_type, value, ok, token)) truncated(e, i);
-        const long long n = static_cast<long long>(value);
-        if (!ok || value < 0 || static_cast<double>(n) != value) {
+        // Range before the cast: a double beyond long long does not convert (undefined
+        // behaviour; an ascii list length of 3e39 found by fuzz_mesh_ply).
+        const bool in_range = ok && value >= 0.0 && value < 9.2e18;
+        const long long n = in_range ? static_cast<long long>(value) : -1;
+        if (!in_range || static_cast<double>(n) != value) {
           fail(MeshErrorCode::kMalformed, path,
                e.name + " " + std::to_string(i) + " has the list length " +
                    (ascii ? quoted(token) : std::to_string(value)) + ", which is not a count");

@@ -81,9 +81,13 @@ if(gbc_fuzz_usable)
 
   foreach(target IN LISTS GBC_FUZZ_TARGETS)
     # Fuzzes a fresh copy of the seeds under the build tree; the source tree is never written.
+    # A fixed libFuzzer seed: the suite must not fail at random on a commit that did not cause it
+    # (a random seed found an old PLY bug in an unrelated CI run); longer runs with fresh seeds
+    # are run_fuzz_target.sh without -seed (tests/fuzz/README.md).
     add_test(NAME fuzz_short_${target}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz_target.sh ${fuzz_bin_dir}/fuzz_${target}
-              ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target} ${CMAKE_CURRENT_BINARY_DIR}/work/${target} ${GBC_FUZZ_SECONDS})
+              ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target} ${CMAKE_CURRENT_BINARY_DIR}/work/${target} ${GBC_FUZZ_SECONDS}
+              -seed=1)
     math(EXPR fuzz_timeout "${GBC_FUZZ_SECONDS} + 120")
     set_tests_properties(fuzz_short_${target} PROPERTIES TIMEOUT ${fuzz_timeout} LABELS fuzz)
   endforeach()

@@ -467,6 +467,17 @@ TEST(LoadMesh, RefusesHeaderCountsTheFileCannotHold) {
   // Counts that pass the size bound but whose data stops early.
   expect_refused(dir.write("truncated_binary.ply", testing::ply_binary(V, F).substr(0, testing::ply_binary(V, F).size() - 5)),
                  MeshErrorCode::kHeaderCountsExceedFile, "ends inside element 11");
+  // A list length no integer type holds (fuzz_mesh_ply: converting it was undefined behaviour).
+  std::string vertex_lines = body_ascii;
+  for (std::size_t pos = 0, line = 0; pos < vertex_lines.size(); ++pos) {
+    if (vertex_lines[pos] == '\n' && ++line == 8) {
+      vertex_lines.resize(pos + 1);
+      break;
+    }
+  }
+  expect_refused(dir.write("huge_list.ply", testing::ply_header("ascii", 8, 1) + vertex_lines +
+                                                "3000000000000000000000000000000000000000 0 1 2\n"),
+                 MeshErrorCode::kMalformed, "which is not a count");
   expect_refused(dir.write("truncated.off", "OFF\n8 12 0\n" + std::string(200, ' ') + "\n0 0 0\n1 0 0\n"),
                  MeshErrorCode::kHeaderCountsExceedFile, "declares 8 vertices but the file ends after 2");
   expect_refused(dir.write("huge.off", "OFF\n99999999999 1 0\n0 0 0\n"), MeshErrorCode::kHeaderCountsExceedFile,
