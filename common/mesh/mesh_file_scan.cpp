@@ -381,12 +381,29 @@ class PlyValues {
     return true;
   }
   bool ascii() const { return ascii_; }
+  // Ascii PLY holds one element per line, and importers parse it line by line (assimp 5.2 aborts
+  // in an ai_assert on a face split over lines: fuzz_mesh_ply). begin_record skips to the next
+  // value (blank lines between records are tolerated); end_record is true when the record ended
+  // on the line it began on, with nothing but spaces after it. Binary: always true.
+  void begin_record() {
+    if (!ascii_) return;
+    while (pos_ < data_.size() && is_space(data_[pos_])) ++pos_;
+    record_start_ = pos_;
+  }
+  bool end_record() const {
+    if (!ascii_) return true;
+    size_t end = pos_;
+    while (end < data_.size() && data_[end] != '\n' && is_space(data_[end])) ++end;
+    if (end < data_.size() && data_[end] != '\n') return false;
+    return data_.substr(record_start_, pos_ - record_start_).find('\n') == std::string_view::npos;
+  }
 
  private:
   std::string_view data_;
   bool ascii_;
   bool big_endian_;
   size_t pos_ = 0;
+  size_t record_start_ = 0;
 };
 
 void scan_ply(const std::string& path, std::string_view bytes, const MeshFileLimits& limits,
@@ -522,6 +539,7 @@ void scan_ply(const std::string& path, std::string_view bytes, const MeshFileLim
     const bool is_vertex = &e == vertex;
     const bool is_face = &e == face;
     for (long long i = 0; i < e.count; ++i) {
+      values.begin_record();
       for (const PlyProperty& p : e.props) {
         if (p.count_type == kBadType) {
           if (!values.next(p.type, value, ok, token)) truncated(e, i);
@@ -570,6 +588,11 @@ void scan_ply(const std::string& path, std::string_view bytes, const MeshFileLim
             fail(MeshErrorCode::kIndexOutOfRange, path, msg.str());
           }
         }
+      }
+      if (!values.end_record()) {
+        fail(MeshErrorCode::kMalformed, path,
+             e.name + " " + std::to_string(i) + " does not fill exactly one line (ascii PLY holds one " + e.name +
+                 " per line, with " + std::to_string(e.props.size()) + " properties)");
       }
     }
   }

@@ -453,6 +453,25 @@ TEST(LoadMesh, RefusesOutOfRangeIndices) {
                  "refers to vertex -1");
 }
 
+// Ascii PLY holds one element per line; assimp parses it line by line and aborted (an ai_assert in
+// its triangulation) on a face split over two lines (fuzz_mesh_ply).
+TEST(LoadMesh, RefusesAsciiPlyRecordsThatDoNotFillOneLine) {
+  ScratchDir dir("ply_lines");
+  const std::string header = testing::ply_header("ascii", 4, 4);
+  const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+  const std::string faces = "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";  // a tetrahedron
+  expect_refused(dir.write("split.ply", header + vertices + "3 0 2\n1\n" + faces.substr(8)), MeshErrorCode::kMalformed,
+                 "face 0 does not fill exactly one line");
+  expect_refused(dir.write("extra.ply", header + vertices + "3 0 2 1 3\n" + faces.substr(8)), MeshErrorCode::kMalformed,
+                 "face 0 does not fill exactly one line");
+  expect_refused(dir.write("vertex.ply", header + "0 0\n0\n1 0 0\n0 1 0\n0 0 1\n" + faces), MeshErrorCode::kMalformed,
+                 "vertex 0 does not fill exactly one line");
+  // Blank lines between records, trailing spaces and CRLF line ends are fine.
+  const LoadedMesh ok =
+      load_mesh(dir.write("loose.ply", header + "0 0 0 \r\n1 0 0\n\n0 1 0\n0 0 1\n3 0 2 1  \n3 0 1 3\r\n3 0 3 2\n3 1 2 3"));
+  EXPECT_EQ(ok.mesh.num_faces(), 4);
+}
+
 TEST(LoadMesh, RefusesHeaderCountsTheFileCannotHold) {
   ScratchDir dir("counts");
   Eigen::MatrixXd V;
