@@ -102,14 +102,8 @@ TEST(ServicesPipeline, ChaosKillsOfRandomInstancesLoseAndRepeatNothing) {
   const auto started = Clock::now();
   const auto give_up = started + 120s;
   while ((ids.size() < kRequests || !outstanding.empty() || !restart_due.empty()) && Clock::now() < give_up) {
-    while (ids.size() < kRequests && outstanding.size() < kInFlight) {
-      gbc::msg::MeshRequest request = base;
-      gbc_test::restamp(request, "chaos");
-      request.object_id("sphere-" + std::to_string(ids.size()));
-      ASSERT_TRUE(sender.send(request)) << "request " << ids.size() << " could not be written";
-      ids.push_back(request.request_id().to_string());
-      outstanding.insert(ids.back());
-    }
+    ASSERT_TRUE(gbc_test::top_up(sender, base, "chaos", kRequests, kInFlight, ids, outstanding))
+        << "request " << ids.size() << " could not be written";
     std::this_thread::sleep_for(20ms);
     gbc_test::drop_answered(outstanding, results, sender);
     const std::size_t answered = results.distinct();

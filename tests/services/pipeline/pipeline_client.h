@@ -199,6 +199,23 @@ class ResultCollector {
   std::size_t samples_ = 0;
 };
 
+/// Sends copies of `base`, each with a fresh id (tag `tag`) and object id "sphere-<n>", until
+/// `ids` holds `total` requests or `outstanding` holds `window`; every id sent goes into both.
+/// Returns false when a write fails (ids.size() is then the request that failed).
+inline bool top_up(RequestSender& sender, const gbc::msg::MeshRequest& base, const std::string& tag,
+                   std::size_t total, std::size_t window, std::vector<std::string>& ids,
+                   std::set<std::string>& outstanding) {
+  while (ids.size() < total && outstanding.size() < window) {
+    gbc::msg::MeshRequest request = base;
+    restamp(request, tag);
+    request.object_id("sphere-" + std::to_string(ids.size()));
+    if (!sender.send(request)) return false;
+    ids.push_back(request.request_id().to_string());
+    outstanding.insert(ids.back());
+  }
+  return true;
+}
+
 /// Drops from `outstanding` (request ids) every id that `results` has a result for, and tells
 /// `sender` each one is finished (its TRANSIENT_LOCAL history goes, as gbc submit does); the ids
 /// still unanswered stay. Returns how many were dropped.

@@ -79,14 +79,8 @@ TEST(ServicesPipeline, ScaleOutAnswersEveryRequestOnceWhenAFitterIsKilled) {
   Clock::time_point kill_time{};
   const auto give_up = started + 240s;
   while ((ids.size() < kRequests || !outstanding.empty()) && Clock::now() < give_up) {
-    while (ids.size() < kRequests && outstanding.size() < kInFlight) {
-      gbc::msg::MeshRequest request = base;
-      gbc_test::restamp(request, "stream");
-      request.object_id("sphere-" + std::to_string(ids.size()));
-      ASSERT_TRUE(sender.send(request)) << "request " << ids.size() << " could not be written";
-      ids.push_back(request.request_id().to_string());
-      outstanding.insert(ids.back());
-    }
+    ASSERT_TRUE(gbc_test::top_up(sender, base, "stream", kRequests, kInFlight, ids, outstanding))
+        << "request " << ids.size() << " could not be written";
     std::this_thread::sleep_for(20ms);
     gbc_test::drop_answered(outstanding, results, sender);
     if (!frozen && results.distinct() >= static_cast<std::size_t>(kKillAfter)) {

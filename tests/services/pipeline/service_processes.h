@@ -148,7 +148,7 @@ class ChildProcess {
     return "status " + std::to_string(status_);
   }
 
- private:
+  /// Waits up to `limit` for the child to exit (reaping it); true when it has.
   bool wait_for_exit(std::chrono::milliseconds limit) {
     const auto until = Clock::now() + limit;
     while (running()) {
@@ -158,6 +158,7 @@ class ChildProcess {
     return true;
   }
 
+ private:
   std::vector<std::string> argv_;
   fs::path log_;
   pid_t pid_ = -1;

@@ -33,15 +33,6 @@ constexpr int kRounds = 2;
 // on a loaded machine (13 s rounds, 2 s short of that, failed once in a ctest -j4 of the suite).
 constexpr auto kRound = 19s;
 
-bool wait_exit(gbc_test::ChildProcess& child, std::chrono::seconds limit) {
-  const auto until = gbc_test::Clock::now() + limit;
-  while (child.running()) {
-    if (gbc_test::Clock::now() > until) return false;
-    std::this_thread::sleep_for(20ms);
-  }
-  return true;
-}
-
 TEST(SecureHandshakes, EveryPairOfSecuredParticipantsStartedTogetherEndsAuthenticated) {
   ScratchDir scratch("handshakes");
   const path ids = scratch / "ids";
@@ -61,7 +52,7 @@ TEST(SecureHandshakes, EveryPairOfSecuredParticipantsStartedTogetherEndsAuthenti
           path(GBC_TEST_BINARY_DIR) / ("handshakes_" + name + "_" + std::to_string(round) + ".log")));
     }
     for (auto& p : probes) {
-      ASSERT_TRUE(wait_exit(*p, 60s)) << p->log() << " still runs after 60 s";
+      ASSERT_TRUE(p->wait_for_exit(60s)) << p->log() << " still runs after 60 s";
       ASSERT_EQ(p->how_it_ended(), "exit 0") << p->log() << ":\n" << gbc_test::tail_of(p->log());
     }
     for (int i = 1; i <= kParticipants; ++i) {

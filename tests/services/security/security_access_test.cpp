@@ -46,15 +46,6 @@ const std::string kDomain = std::to_string(GBC_TEST_DOMAIN);
                                        << "):\n" << gbc_test::tail_of(probe.log());
 }
 
-bool wait_exit(gbc_test::ChildProcess& child, std::chrono::seconds limit) {
-  const auto until = gbc_test::Clock::now() + limit;
-  while (child.running()) {
-    if (gbc_test::Clock::now() > until) return false;
-    std::this_thread::sleep_for(20ms);
-  }
-  return true;
-}
-
 // Fast DDS 2.9 leaves a few percent of the secured participant pairs that start together
 // unauthenticated for good (neither side reports the peer authorized; seen with 7 participants
 // starting at once under load, never with a single pair, never without security): an attempt
@@ -96,7 +87,7 @@ TEST(DdsSecurity, ParticipantWithoutValidCertificateNeverReceivesASample) {
     writers.push_back(probe("writer_plain", {"--write", "plain"}));
     for (auto* group : {&readers, &writers}) {
       for (auto& p : *group) {
-        ASSERT_TRUE(wait_exit(*p, 60s)) << p->log() << " still runs after 60 s";
+        ASSERT_TRUE(p->wait_for_exit(60s)) << p->log() << " still runs after 60 s";
         ASSERT_EQ(p->how_it_ended(), "exit 0") << p->log() << ":\n" << gbc_test::tail_of(p->log());
       }
     }
