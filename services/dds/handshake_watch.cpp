@@ -31,6 +31,11 @@ std::string prefix_text(const rtps::GuidPrefix_t& prefix) {
   return text.str();
 }
 
+// How long the name of a peer that vanished with its handshake pending marks its successor, and
+// how many such names are kept (a restart takes a second or two; ever new names must not grow it).
+constexpr std::chrono::seconds kVanishedPendingMemory{60};
+constexpr std::size_t kMaxVanishedPending = 1024;
+
 // A restart after this much time running is not "in a row" with the previous one.
 constexpr std::chrono::seconds kRestartsInARow{120};
 
@@ -157,19 +162,40 @@ void HandshakeWatch::on_participant_discovery(eprosima::fastdds::dds::DomainPart
   switch (info.status) {
     case rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT:
     case rtps::ParticipantDiscoveryInfo::CHANGED_QOS_PARTICIPANT: {
+      const auto now = std::chrono::steady_clock::now();
       auto [it, added] = peers_.try_emplace(key);
       if (added) {
         it->second.guid_prefix = key;
-        it->second.announced = std::chrono::steady_clock::now();
+        it->second.announced = now;
       }
       it->second.name = info.info.m_participantName.to_string();
       it->second.secured = !info.info.identity_token_.class_id().empty();
+      if (added && !it->second.name.empty()) {
+        const auto gone = vanished_pending_.find(it->second.name);
+        bool succeeds = gone != vanished_pending_.end() && now - gone->second < kVanishedPendingMemory;
+        for (const auto& [other_key, other] : peers_) {
+          succeeds = succeeds || (other_key != key && other.name == it->second.name && other.secured &&
+                                  !other.authorized && !other.rejected);
+        }
+        it->second.succeeds_pending = succeeds;
+      }
       break;
     }
     case rtps::ParticipantDiscoveryInfo::REMOVED_PARTICIPANT:
-    case rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT:
-      peers_.erase(key);
+    case rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT: {
+      const auto it = peers_.find(key);
+      if (it == peers_.end()) break;
+      const WatchedPeer& peer = it->second;
+      if (peer.secured && !peer.authorized && !peer.rejected && !peer.name.empty()) {
+        const auto now = std::chrono::steady_clock::now();
+        for (auto old = vanished_pending_.begin(); old != vanished_pending_.end();) {
+          old = now - old->second >= kVanishedPendingMemory ? vanished_pending_.erase(old) : std::next(old);
+        }
+        if (vanished_pending_.size() < kMaxVanishedPending) vanished_pending_[peer.name] = now;
+      }
+      peers_.erase(it);
       break;
+    }
   }
 }
 
@@ -222,7 +248,7 @@ std::vector<WatchedPeer> HandshakeWatch::due(const std::string& own_prefix, std:
 std::chrono::steady_clock::duration stall_wait(const WatchedPeer& peer, const std::string& own_prefix,
                                                std::chrono::steady_clock::time_point own_start, bool restarted,
                                                std::chrono::steady_clock::duration grace) {
-  if (peer.announced - own_start > grace) return 5 * grace;
+  if (peer.announced - own_start > grace) return peer.succeeds_pending ? 2 * grace : 5 * grace;
   if (restarted) return grace;
   return own_prefix > peer.guid_prefix ? grace : 3 * grace;
 }

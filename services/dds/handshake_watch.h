@@ -31,6 +31,8 @@ struct WatchedPeer {
   bool authorized = false;  ///< Fast DDS reported it AUTHORIZED (handshake done)
   bool rejected = false;    ///< Fast DDS reported it UNAUTHORIZED (another CA, a bad grant): not a stall
   bool secured = true;      ///< it announced an identity token (an unsecured peer never handshakes: not a stall)
+  bool succeeds_pending = false;  ///< announced under the name of a participant whose handshake with us was
+                                  ///< still pending when it vanished (or is still pending): its restart
   std::chrono::steady_clock::time_point announced;  ///< when its first announcement was seen
   std::chrono::steady_clock::time_point authorized_at;  ///< when it was authorized (if it was)
 };
@@ -43,7 +45,10 @@ struct WatchedPeer {
 ///     `grace`;
 ///   - such a peer otherwise (both started together, or we are the newcomer): `grace` when our
 ///     GUID prefix is the greater, 3 x `grace` when it is the smaller;
-///   - a peer announced later (it is the newcomer and acts first): 5 x `grace`.
+///   - a peer announced later (it is the newcomer and acts first): 5 x `grace`; but 2 x `grace`
+///     when it succeeds a participant of its name whose handshake with us was pending
+///     (WatchedPeer::succeeds_pending): it restarted, likely for us, and a participant never
+///     restarts twice for the same peer, so if the fresh pair stalls again it is our turn.
 std::chrono::steady_clock::duration stall_wait(const WatchedPeer& peer, const std::string& own_prefix,
                                                std::chrono::steady_clock::time_point own_start, bool restarted,
                                                std::chrono::steady_clock::duration grace);
@@ -93,6 +98,8 @@ class HandshakeWatch : public eprosima::fastdds::dds::DomainParticipantListener 
  private:
   mutable std::mutex mutex_;
   std::map<std::string, WatchedPeer> peers_;  // by GUID prefix
+  // Names of peers removed while their handshake with us was pending, and when (bounded, aged).
+  std::map<std::string, std::chrono::steady_clock::time_point> vanished_pending_;
   std::mutex guard_mutex_;
   std::condition_variable guard_wake_;
   bool stopping_ = false;

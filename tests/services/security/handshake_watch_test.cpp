@@ -88,6 +88,42 @@ TEST(HandshakeWatch, ANewcomerStalledOnAnOldParticipantActsBeforeIt) {
             std::vector<std::string>{"newcomer"});
 }
 
+TEST(HandshakeWatch, ARestartedPeerThatStallsWithUsAgainLeavesTheNextRestartToUs) {
+  // p2 (greater GUID) restarted for its stall with us; its fresh participant stalled with us too
+  // and will not restart a second time for us. Its old participant vanished pending: we act after
+  // 2 x 6 s, not after the 5 x 6 s a newcomer gets (a CI run of the handshake test waited those
+  // 30 s and missed its round).
+  const std::string own = "01.01.01.01.01.01.01.01.01.01.01.00";
+  const auto start = Clock::now() - 60s;
+  HandshakeWatch watch;
+  announce(watch, 2, "p2");
+  announce(watch, 2, "p2", rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT);
+  announce(watch, 3, "p2");
+  announce(watch, 4, "p3");  // a newcomer of another name keeps 5 x grace
+  EXPECT_TRUE(watch.due(own, start, false, 6s, Clock::now() + 11s).empty());
+  EXPECT_EQ(names(watch.due(own, start, false, 6s, Clock::now() + 13s)), std::vector<std::string>{"p2"});
+  EXPECT_EQ(names(watch.due(own, start, false, 6s, Clock::now() + 31s)), (std::vector<std::string>{"p2", "p3"}));
+
+  // The same while the old participant's lease still runs (both announced, the old one pending).
+  HandshakeWatch before_expiry;
+  announce(before_expiry, 2, "p2");
+  announce(before_expiry, 3, "p2");
+  EXPECT_EQ(names(before_expiry.due(own, start, false, 6s, Clock::now() + 13s)), std::vector<std::string>{"p2"});
+  const auto peers = before_expiry.peers();
+  ASSERT_EQ(peers.size(), 2u);
+  EXPECT_FALSE(peers[0].succeeds_pending);  // the old participant keeps its 5 x grace
+  EXPECT_TRUE(peers[1].succeeds_pending);
+
+  // A peer that vanished after its handshake with us was done restarted for someone else: its
+  // successor is an ordinary newcomer.
+  HandshakeWatch healthy;
+  announce(healthy, 2, "p2");
+  authenticate(healthy, 2, true);
+  announce(healthy, 2, "p2", rtps::ParticipantDiscoveryInfo::REMOVED_PARTICIPANT);
+  announce(healthy, 3, "p2");
+  EXPECT_TRUE(healthy.due(own, start, false, 6s, Clock::now() + 29s).empty());
+}
+
 TEST(HandshakeWatch, AuthorizedPeerIsNeverDue) {
   HandshakeWatch watch;
   announce(watch, 2, "planner-1");
