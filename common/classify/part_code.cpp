@@ -30,9 +30,16 @@ PartCode raw_code(const Superquadric& part) {
   }
   const SuperquadricShape shape = classify_shape(part);
   if (shape == SuperquadricShape::kCuboid || shape == SuperquadricShape::kEllipsoid) {
+    // No distinguished z axis: z becomes the odd one out of the three sizes, as on a body of
+    // revolution, so that an untapered rigid bowl or handle reads like its tapered twin (whose
+    // z the fitter puts on the symmetry axis): the longest size when the part is elongated
+    // (s0 / s1 >= s1 / s2), the shortest when it is flat.
     std::array<double, 3> s{a.x(), a.y(), a.z()};
     std::sort(s.begin(), s.end(), std::greater<double>());
-    a = Eigen::Vector3d(s[0], s[1], s[2]);
+    const bool elongated = s[0] * s[2] >= s[1] * s[1];
+    const Eigen::Vector3d canonical = elongated ? Eigen::Vector3d(s[1], s[2], s[0]) : Eigen::Vector3d(s[0], s[1], s[2]);
+    if (canonical.z() != a.z()) kx = ky = 0.0;  // a taper along another axis has no place in the code
+    a = canonical;
   }
   PartCode code;
   code << part.e1(), e2, a.x(), a.y(), a.z(), kx, ky, part.bend_angle();

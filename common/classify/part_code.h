@@ -31,8 +31,11 @@ enum PartCodeField { kCodeE1 = 0, kCodeE2, kCodeA1, kCodeA2, kCodeA3, kCodeKx, k
 ///    e2 -> 2 - e2, a1 and a2 scaled by 2^((1 - e2) / 2) (the fitter's own switching rule);
 ///  - the local x and y axes are interchangeable: a1 >= a2, kx and ky swapped with them;
 ///  - turning the part end over (z -> -z) flips the tapering sign: |kx|, |ky|;
-///  - a rigid cuboid or ellipsoid (classify_shape) has no distinguished z axis: its three
-///    sizes are sorted, a1 >= a2 >= a3.
+///  - a rigid cuboid or ellipsoid (classify_shape) has no distinguished z axis: z becomes its
+///    odd size, as on a body of revolution - the longest when the part is elongated (sorted
+///    sizes s0 >= s1 >= s2 with s0 s2 >= s1^2), else the shortest - and a1 >= a2; its (small)
+///    tapering is kept when z stays the fitted z, else set to 0. So an untapered bowl or handle
+///    codes like its slightly tapered twin, whose z the fitter puts on the symmetry axis.
 ///
 /// @param parts  the object's superquadrics (at least one), any frame and unit.
 /// @return 8 x S codes, column i for parts[i]: e1, e2 in [0.1, 1.9] / [0.1, 1]; sizes in

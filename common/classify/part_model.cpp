@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <map>
 #include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
+
+#include "superquadric/superquadric_shape.h"
 
 namespace gbc {
 
@@ -74,6 +78,98 @@ Superquadric bound_to_points(const Superquadric& superquadric, const Eigen::Ref<
   return Superquadric(p);
 }
 
+CutEnds find_cut_ends(const Superquadric& superquadric, const Eigen::Ref<const Eigen::MatrixXd>& points,
+                      const std::vector<Eigen::MatrixXd>& loops) {
+  constexpr double kEndFraction = 0.5;          // a loop centred beyond this share of the half-range is at an end
+  constexpr double kMaxGap = 2.0 * M_PI / 3.0;  // a ring around the axis leaves no larger gap
+  CutEnds ends;
+  if (points.cols() != 3) return ends;
+  // The part's extent in the canonical frame: a fit whose surface runs far beyond the points
+  // (an open tube) may be centred anywhere along it.
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    const Eigen::Vector3d c = superquadric.world_to_canonical(points.row(i).transpose());
+    if (!c.allFinite()) continue;
+    lo = lo.cwiseMin(c);
+    hi = hi.cwiseMax(c);
+  }
+  if (!((hi - lo).array() > 0.0).all()) return ends;
+  const Eigen::Vector3d mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+  for (const Eigen::MatrixXd& loop : loops) {
+    if (loop.rows() < 3 || loop.cols() != 3) continue;
+    std::vector<Eigen::Vector3d> c;
+    for (Eigen::Index i = 0; i < loop.rows(); ++i) {
+      const Eigen::Vector3d q = superquadric.world_to_canonical(loop.row(i).transpose());
+      if (q.allFinite()) c.push_back((q - mid).cwiseQuotient(half));
+    }
+    if (c.size() < 3) continue;
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (const auto& q : c) centroid += q;
+    centroid /= static_cast<double>(c.size());
+    for (int axis = 0; axis < 3; ++axis) {
+      if (std::abs(centroid(axis)) < kEndFraction) continue;
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      std::vector<double> angles;
+      for (const auto& q : c) angles.push_back(std::atan2(q(v), q(u)));
+      std::sort(angles.begin(), angles.end());
+      double gap = angles.front() + 2.0 * M_PI - angles.back();
+      for (size_t k = 1; k < angles.size(); ++k) gap = std::max(gap, angles[k] - angles[k - 1]);
+      if (gap > kMaxGap) continue;
+      (centroid(axis) > 0.0 ? ends.plus : ends.minus)[static_cast<size_t>(axis)] = true;
+    }
+  }
+  return ends;
+}
+
+namespace {
+
+// The same rigid superquadric with its canonical axis `axis` (0 or 1) as z: a proper rotation
+// of the local frame (x, y, z) -> (y, z, x) or (z, x, y) with the sizes following. Exact for
+// e1 = e2; a rigid fit's exponents are both round or both square (classify_shape).
+Superquadric with_axis_as_z(const Superquadric& sq, int axis) {
+  SuperquadricParameters p = sq.parameters();
+  const Eigen::Matrix3d r = p.rotation;
+  const Eigen::Vector3d s = p.size;
+  const int u = (axis + 1) % 3, v = (axis + 2) % 3;  // new x, y: a cyclic order keeps det +1
+  p.rotation.col(0) = r.col(u);
+  p.rotation.col(1) = r.col(v);
+  p.rotation.col(2) = r.col(axis);
+  p.size = Eigen::Vector3d(s(u), s(v), s(axis));
+  return Superquadric(p);
+}
+
+// The connected runs of a part's border vertices (edges of the part's faces joining two of them).
+std::vector<std::vector<int>> border_loops(const Eigen::Ref<const Eigen::MatrixXi>& faces, const std::vector<int>& part_faces,
+                                           const std::vector<char>& on_border, Eigen::Index vertex_count) {
+  std::vector<int> parent(static_cast<size_t>(vertex_count), -1);
+  std::function<int(int)> root = [&](int x) {
+    while (parent[static_cast<size_t>(x)] != x) x = parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
+    return x;
+  };
+  for (int f : part_faces) {
+    for (int k = 0; k < 3; ++k) {
+      const int v = faces(f, k);
+      if (on_border[static_cast<size_t>(v)] && parent[static_cast<size_t>(v)] < 0) parent[static_cast<size_t>(v)] = v;
+    }
+  }
+  for (int f : part_faces) {
+    for (int k = 0; k < 3; ++k) {
+      const int v = faces(f, k), w = faces(f, (k + 1) % 3);
+      if (parent[static_cast<size_t>(v)] >= 0 && parent[static_cast<size_t>(w)] >= 0) parent[static_cast<size_t>(root(v))] = root(w);
+    }
+  }
+  std::map<int, std::vector<int>> runs;
+  for (Eigen::Index v = 0; v < vertex_count; ++v) {
+    if (parent[static_cast<size_t>(v)] >= 0) runs[root(static_cast<int>(v))].push_back(static_cast<int>(v));
+  }
+  std::vector<std::vector<int>> loops;
+  for (auto& [key, run] : runs) loops.push_back(std::move(run));
+  return loops;
+}
+
+}  // namespace
+
 std::vector<PartModel> model_mesh_parts(const Eigen::Ref<const Eigen::MatrixXd>& vertices,
                                         const Eigen::Ref<const Eigen::MatrixXi>& faces,
                                         const Eigen::Ref<const Eigen::VectorXi>& vertex_labels,
@@ -104,6 +200,21 @@ std::vector<PartModel> model_mesh_parts(const Eigen::Ref<const Eigen::MatrixXd>&
     check(face_labels(i), "face", i);
     part_faces[static_cast<size_t>(face_labels(i))].push_back(static_cast<int>(i));
   }
+  // The vertices each part's faces share with another part's faces: its border.
+  std::vector<int> first_label(static_cast<size_t>(vertices.rows()), -1);
+  std::vector<char> shared(static_cast<size_t>(vertices.rows()), 0);
+  for (Eigen::Index f = 0; f < faces.rows(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const int v = faces(f, k);
+      if (v < 0 || v >= vertices.rows()) {
+        throw std::invalid_argument("model_mesh_parts: face " + std::to_string(f) + " has vertex " + std::to_string(v) +
+                                    " outside [0, " + std::to_string(vertices.rows()) + ")");
+      }
+      int& label = first_label[static_cast<size_t>(v)];
+      if (label < 0) label = face_labels(f);
+      else if (label != face_labels(f)) shared[static_cast<size_t>(v)] = 1;
+    }
+  }
   std::vector<PartModel> models;
   for (int p = 0; p < parts; ++p) {
     Eigen::MatrixXd points =
@@ -120,6 +231,27 @@ std::vector<PartModel> model_mesh_parts(const Eigen::Ref<const Eigen::MatrixXd>&
     m.coded = m.fit.status == SuperquadricFitStatus::kOk && options.size_bound > 0.0 && points.rows() > 0
                   ? bound_to_points(m.fit.superquadric, points, options.size_bound, options.open_end_factor)
                   : m.fit.superquadric;
+    std::vector<Eigen::MatrixXd> loops;
+    for (const std::vector<int>& run : border_loops(faces, part_faces[static_cast<size_t>(p)], shared, vertices.rows())) {
+      Eigen::MatrixXd loop(static_cast<Eigen::Index>(run.size()), 3);
+      for (size_t k = 0; k < run.size(); ++k) loop.row(static_cast<Eigen::Index>(k)) = vertices.row(run[k]);
+      loops.push_back(std::move(loop));
+    }
+    m.cut_ends = find_cut_ends(m.coded, points, loops);
+    if (options.flat_when_cut_at_both_ends) {
+      const SuperquadricShape shape = classify_shape(m.coded);
+      const bool rigid = shape == SuperquadricShape::kEllipsoid || shape == SuperquadricShape::kCuboid;
+      for (int axis = 0; axis < 2; ++axis) {
+        if (!rigid || m.cut_ends.both(2) || !m.cut_ends.both(axis)) continue;
+        m.coded = with_axis_as_z(m.coded, axis);
+        m.cut_ends = find_cut_ends(m.coded, points, loops);
+      }
+      if (m.cut_ends.both(2)) {
+        SuperquadricParameters flat = m.coded.parameters();
+        flat.e1 = 0.1;
+        m.coded = Superquadric(flat);
+      }
+    }
     models.push_back(std::move(m));
   }
   return models;

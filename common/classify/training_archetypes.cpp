@@ -120,18 +120,20 @@ Built bucket(Vary& v) {
 }
 
 Built maraca(Vary& v) {
-  // A round head on a thin straight handle about as long as the head (a maraca, a rattle, a
-  // hand-held microphone): the head is the larger part, the handle the grasped one.
-  const double hr = v.size(0.035), hz = v.size(0.045);
-  const double len = hz * v.in(0.6, 1.3, 1.0);
-  SuperquadricParameters handle = shape(v.size(0.009), v.size(0.009) , len, v.in(0.1, 0.5, 0.3), v.round(), 0.0,
-                                        0.0, len);
+  // A round or elongated head on a thin straight handle from half as long as the head to as
+  // long (a maraca, a rattle, a hand-held microphone, an ice lolly on its stick): the head is
+  // the larger part, the handle the grasped one. The head's radius is 0.3-0.95 of its
+  // half-height, the handle 0.12-0.35 as thick as the head.
+  const double hz = v.size(0.045), hr = hz * v.in(0.3, 0.95, 0.78);
+  const double len = hz * v.in(0.5, 1.0, 0.9);
+  const double t = hr * v.in(0.12, 0.35, 0.26);
+  SuperquadricParameters handle = shape(t, t, len, v.in(0.1, 0.5, 0.3), v.round(), 0.0, 0.0, len);
   handle.kx = handle.ky = v.handle_taper();
   SuperquadricParameters head = shape(hr, hr, hz, v.in(0.7, 1.0, 0.9), v.round(), 0.0, 0.0, 2.0 * len + hz - 0.008);
   head.kx = head.ky = v.in(-0.2, 0.1, 0.0);
   return {{head, handle}, {"head", "handle"}, 1,
           "a maraca is shaken by its thin handle: the round head holds the beads, and a hand closed around "
-          "it would muffle them; a microphone or a rattle is held the same way"};
+          "it would muffle them; a microphone, a rattle or an ice lolly is held the same way"};
 }
 
 Built bottle(Vary& v) {
@@ -205,7 +207,7 @@ Built knife(Vary& v) {
   SuperquadricParameters blade =
       shape(v.size(0.014), v.size(0.003, 0.6, 1.2), len, 0.1, 0.1, len - 0.008, 0.0, 0.0);
   blade.rotation = z_along_x();  // local x (blade height) vertical, y the thickness
-  blade.kx = -v.in(0.2, 0.5, 0.3);  // the blade narrows towards its tip (+x)
+  blade.kx = -v.in(0.0, 0.5, 0.3);  // narrowing towards its tip (+x), or not at all (a file, a bread knife)
   // Straight (a file, a bread knife) or curving up to the tip (a chef's or a skinning knife).
   const double curve = v.in(0.0, 0.6, 0.0);
   if (curve > 0.05) {

@@ -20,10 +20,11 @@ namespace gbc {
 // box (a curved knife blade).
 //
 // The list is the issue's, refined: the handbag (a box with a bent handle: grasped by the
-// handle, as the mug and the bucket already teach) gave way to the maraca (a round head on a
-// thin handle about as long: grasped by the handle), without which no training pair has a
-// slim straight part beating a round, larger one, as a wine glass's stem does; the brandy
-// glass's base is a flat foot or a short stem (a short stem loses to the bowl).
+// handle, as the mug and the bucket already teach) gave way to the maraca (a round or
+// elongated head on a thin handle at most as long: grasped by the handle), without which no
+// training pair has a slim straight part beating a round, larger one, as a wine glass's stem
+// does; the brandy glass's base is a flat foot or a short stem (a short stem loses to the
+// bowl).
 //
 // Variants (thesis 3.6.2: "we vary some properties ... such as the size, the bending angle or
 // the tapering parameters without changing the whole appearance of the object"): sizes are

@@ -132,11 +132,13 @@ TEST(HandleClassifier, HeldOutMultiPartObjects) {
   }
 }
 
-// Not yet (ground-truth model, seed 1): wine glass 11 / 20, champagne flute 1 / 20 (the maraca
-// archetype teaches a thin handle to beat a round head, but a flute's tall narrow bowl on a stem
-// 0.6 times its height still reads as a screwdriver's handle on a short shaft), claw hammer
+// Not yet (ground-truth model, seed 1): wine glass 17 / 20, champagne flute 14 / 20 (a flute's
+// tall narrow bowl on a stem half its height is near both the maraca, whose thin handle beats an
+// elongated round head, and the screwdriver, whose thick handle beats a thin shaft), claw hammer
 // 0 / 20 (the cane's crook teaches that a small bent part at the end of a long shaft is
-// grasped; a curved knife blade does not outweigh it). Open item of issue 5.
+// grasped; a curved knife blade does not outweigh it). These counts move by several variants
+// with the order of the training rows alone (another shuffle of the same rows: wine glass 3,
+// flute 4). Open item of issue 5.
 TEST(HandleClassifier, DISABLED_HeldOutMultiPartObjectsOpenCases) {
   for (const std::string name : {"wine_glass", "champagne_flute", "claw_hammer"}) {
     EXPECT_EQ(held_out_right(name), 20) << name;
@@ -187,21 +189,22 @@ int held_out_right_through_pipeline(const HandleClassifier& model, const std::st
 TEST(HandleClassifier, CommittedModelFindsHeldOutHandlesThroughThePipeline) {
   const HandleClassifier* model = committed_model();
   if (model == nullptr) GTEST_SKIP() << "no committed model";
-  for (const std::string name : {"brandy_glass_with_stem"}) {
+  for (const std::string name : {"brandy_glass_with_stem", "wine_glass"}) {
     EXPECT_EQ(held_out_right_through_pipeline(*model, name), 20) << name;
   }
 }
 
-// Not yet through the pipeline (committed model): wine glass 13 / 20, champagne flute 8, tapered
-// mug 19, knife with bolster 17, claw hammer 13 (before the fitter put z on the symmetry axis of
-// rigid parts and open ends were coded flat: 3, 0, 19, 17, 13). The stems are now coded as z
-// cylinders like the training sticks, but in the failing glasses the network prefers the bowl.
+// Not yet through the pipeline (committed model): champagne flute 18 / 20, tapered mug 19,
+// knife with bolster 17, claw hammer 17. Segmentation alone loses tapered mug 9 and knife 7 (one
+// part) and flute 12 (its stem merged); the network picks a flute's bowl (3), a claw (8, 20), a
+// claw hammer's head (13), a knife's bolster (20) and blade (9). Before rigid parts kept their odd size on z and parts cut at both ends were
+// coded flat (part_code.h, part_model.h): wine glass 13, flute 8, mug 19, knife 17, claw 13.
 // Open item of issue 5.
 TEST(HandleClassifier, DISABLED_CommittedModelFindsHeldOutHandlesThroughThePipelineOpenCases) {
   const HandleClassifier* model = committed_model();
   if (model == nullptr) GTEST_SKIP() << "no committed model";
   for (const std::string name :
-       {"wine_glass", "champagne_flute", "tapered_mug", "knife_with_bolster", "claw_hammer"}) {
+       {"champagne_flute", "tapered_mug", "knife_with_bolster", "claw_hammer"}) {
     EXPECT_EQ(held_out_right_through_pipeline(*model, name), 20) << name;
   }
 }

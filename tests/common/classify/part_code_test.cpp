@@ -84,6 +84,30 @@ TEST(PartCode, EquivalentParametrisationsGiveTheSameCode) {
   EXPECT_NEAR(dual(kCodeE2, 0), 0.1, 1e-12);
 }
 
+TEST(PartCode, ARigidPartHasItsOddSizeOnZ) {
+  // An elongated ellipsoid codes its length as a3 whichever local axis the fitter laid along
+  // it, like a tapered bowl or handle whose z the fitter puts on the symmetry axis.
+  const Eigen::MatrixXd along_x = code_parts({Superquadric(part(0.05, 0.01, 0.012, 1.0, 1.0))});
+  const Eigen::MatrixXd along_z = code_parts({Superquadric(part(0.012, 0.01, 0.05, 1.0, 1.0))});
+  EXPECT_LT((along_x - along_z).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_DOUBLE_EQ(along_x(kCodeA3, 0), 1.0);
+  EXPECT_DOUBLE_EQ(along_x(kCodeA1, 0), 0.24);
+  EXPECT_DOUBLE_EQ(along_x(kCodeA2, 0), 0.2);
+  // A flat one codes its thickness as a3.
+  const Eigen::MatrixXd flat = code_parts({Superquadric(part(0.005, 0.035, 0.03, 1.0, 1.0))});
+  EXPECT_DOUBLE_EQ(flat(kCodeA1, 0), 1.0);
+  EXPECT_DOUBLE_EQ(flat(kCodeA2, 0), 0.03 / 0.035);
+  EXPECT_DOUBLE_EQ(flat(kCodeA3, 0), 0.005 / 0.035);
+  // A slight taper (rigid: <= 0.15) along the length stays; along an axis that is not the
+  // coded z it has no place in the code.
+  SuperquadricParameters tapered = part(0.012, 0.01, 0.05, 1.0, 1.0);
+  tapered.kx = tapered.ky = 0.1;
+  EXPECT_DOUBLE_EQ(code_parts({Superquadric(tapered)})(kCodeKx, 0), 0.1);
+  tapered.size = Eigen::Vector3d(0.05, 0.01, 0.012);
+  EXPECT_EQ(code_parts({Superquadric(tapered)})(kCodeKx, 0), 0.0);
+  EXPECT_EQ(code_parts({Superquadric(tapered)})(kCodeKy, 0), 0.0);
+}
+
 TEST(PartCode, PairCodeStacksFirstThenSecond) {
   const Eigen::MatrixXd c = code_parts(mug_like());
   const PairCode p = pair_code(c.col(1), c.col(0));

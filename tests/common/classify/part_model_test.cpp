@@ -93,6 +93,72 @@ TEST(PartModel, BoundToPointsCodesAnOpenTubeWithFlatEnds) {
   EXPECT_EQ(bound_to_points(Superquadric(q), tube, 1.1, 2.0).e1(), 1.4);
 }
 
+// n points on a circle of radius r about the z axis at height z, from angle `from` to `to`.
+Eigen::MatrixXd arc_points(int n, double r, double z, double from = 0.0, double to = 2.0 * M_PI) {
+  Eigen::MatrixXd p(n, 3);
+  for (int i = 0; i < n; ++i) {
+    const double t = from + (to - from) * i / (to - from >= 2.0 * M_PI - 1e-9 ? n : n - 1);
+    p.row(i) << r * std::cos(t), r * std::sin(t), z;
+  }
+  return p;
+}
+
+TEST(PartModel, FindCutEndsSeesRingsAcrossThePartNotPatchesOnItsSide) {
+  // A stem of 5 mm radius from z = -6 cm to +6 cm, shown by rings every 6 mm.
+  Eigen::MatrixXd stem(21 * 16, 3);
+  for (int k = 0; k <= 20; ++k) stem.middleRows(16 * k, 16) = arc_points(16, 0.005, -0.06 + 0.006 * k);
+  SuperquadricParameters q;
+  q.size = Eigen::Vector3d(0.005, 0.005, 0.066);
+  q.e1 = 0.1;
+  const Superquadric fitted(q);
+  const CutEnds both = find_cut_ends(fitted, stem, {arc_points(16, 0.005, 0.06), arc_points(16, 0.005, -0.06)});
+  EXPECT_TRUE(both.both(2));
+  EXPECT_FALSE(both.plus[0] || both.minus[0] || both.plus[1] || both.minus[1]);
+  // One ring: one end. A ring in the middle (a part split there) is no end.
+  const CutEnds one = find_cut_ends(fitted, stem, {arc_points(16, 0.005, 0.06), arc_points(16, 0.005, 0.0)});
+  EXPECT_TRUE(one.plus[2]);
+  EXPECT_FALSE(one.minus[2]);
+  // Where a handle joins a body's side near its top: a patch spanning 40 degrees, no ring.
+  const CutEnds side = find_cut_ends(fitted, stem, {arc_points(8, 0.005, 0.05, -0.35, 0.35)});
+  EXPECT_FALSE(side.plus[2]);
+  // A fit of the open stem 20 times as long and centred 40 cm off (its surface passes through
+  // the same points): the ends are found on the points' extent, not on the fit's.
+  q.size.z() = 1.2;
+  q.translation = Eigen::Vector3d(0.0, 0.0, 0.4);
+  EXPECT_TRUE(
+      find_cut_ends(Superquadric(q), stem, {arc_points(16, 0.005, 0.06), arc_points(16, 0.005, -0.06)}).both(2));
+  // Loops of fewer than 3 points and points spanning no volume give no cut.
+  EXPECT_FALSE(find_cut_ends(fitted, stem, {arc_points(2, 0.005, 0.06)}).plus[2]);
+  EXPECT_FALSE(find_cut_ends(fitted, arc_points(16, 0.005, 0.0), {arc_points(16, 0.005, 0.0)}).plus[2]);
+}
+
+TEST(PartModel, AStemCutAtBothEndsIsCodedFlatAlongItsLength) {
+  // The held-out wine glass (bowl, stem, foot) with the generator's labels: the stem meets the
+  // bowl and the foot across its whole section, the foot and the bowl meet it on one side.
+  const LabelledObjectSpec spec = make_held_out_object("wine_glass", 0, 1);
+  ASSERT_EQ(spec.part_names, (std::vector<std::string>{"bowl", "stem", "foot"}));
+  SyntheticObjectOptions gen;
+  gen.target_vertices = 3000;
+  const SyntheticObject o = make_superquadric_assembly(spec.category, spec.parts, spec.part_names, gen);
+  const std::vector<PartModel> m =
+      model_mesh_parts(o.mesh.vertices(), o.mesh.faces(), o.vertex_labels, o.face_labels, 3);
+  ASSERT_EQ(m.size(), 3u);
+  EXPECT_TRUE(m[1].cut_ends.both(2));
+  EXPECT_EQ(m[1].coded.e1(), 0.1);
+  // z runs along the stem (half-length 4 cm), however the fitter laid its frame.
+  EXPECT_NEAR(m[1].coded.size().z(), spec.parts[1].size().z(), 0.15 * spec.parts[1].size().z());
+  EXPECT_LT(m[1].coded.size().head<2>().maxCoeff(), 0.25 * m[1].coded.size().z());
+  for (int p : {0, 2}) {
+    EXPECT_FALSE(m[p].cut_ends.both(0) || m[p].cut_ends.both(1) || m[p].cut_ends.both(2)) << spec.part_names[p];
+  }
+  // Off: the stem's e1 as fitted.
+  PartModelOptions as_fitted;
+  as_fitted.flat_when_cut_at_both_ends = false;
+  const std::vector<PartModel> f =
+      model_mesh_parts(o.mesh.vertices(), o.mesh.faces(), o.vertex_labels, o.face_labels, 3, as_fitted);
+  EXPECT_EQ(f[1].coded.e1(), f[1].fit.superquadric.e1());
+}
+
 TEST(PartModel, ModelsEveryPartOfALabelledMesh) {
   const LabelledObjectSpec spec = make_training_object("screwdriver", 0, 1);
   SyntheticObjectOptions gen;
