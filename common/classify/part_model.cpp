@@ -54,6 +54,24 @@ Eigen::MatrixXd sample_triangles(const Eigen::Ref<const Eigen::MatrixXd>& vertic
   return points;
 }
 
+namespace {
+
+// The box [lo, hi] of the points in the superquadric's canonical frame (points it cannot map
+// skipped; lo > hi when none is left).
+void canonical_extent(const Superquadric& superquadric, const Eigen::Ref<const Eigen::MatrixXd>& points,
+                      Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
+  lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  hi = -lo;
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    const Eigen::Vector3d c = superquadric.world_to_canonical(points.row(i).transpose());
+    if (!c.allFinite()) continue;
+    lo = lo.cwiseMin(c);
+    hi = hi.cwiseMax(c);
+  }
+}
+
+}  // namespace
+
 Superquadric bound_to_points(const Superquadric& superquadric, const Eigen::Ref<const Eigen::MatrixXd>& points,
                              double size_bound, double open_end_factor) {
   if (points.rows() < 1 || points.cols() != 3 || !(size_bound > 0.0)) {
@@ -61,14 +79,8 @@ Superquadric bound_to_points(const Superquadric& superquadric, const Eigen::Ref<
                                 std::to_string(points.rows()) + " x " + std::to_string(points.cols()) +
                                 ", size_bound " + std::to_string(size_bound));
   }
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector3d hi = -lo;
-  for (Eigen::Index i = 0; i < points.rows(); ++i) {
-    const Eigen::Vector3d c = superquadric.world_to_canonical(points.row(i).transpose());
-    if (!c.allFinite()) continue;
-    lo = lo.cwiseMin(c);
-    hi = hi.cwiseMax(c);
-  }
+  Eigen::Vector3d lo, hi;
+  canonical_extent(superquadric, points, lo, hi);
   if (!(hi.array() >= lo.array()).all()) return superquadric;  // no usable point
   SuperquadricParameters p = superquadric.parameters();
   // A half-range of zero (coplanar points along that axis) still leaves a positive size.
@@ -86,14 +98,8 @@ CutEnds find_cut_ends(const Superquadric& superquadric, const Eigen::Ref<const E
   if (points.cols() != 3) return ends;
   // The part's extent in the canonical frame: a fit whose surface runs far beyond the points
   // (an open tube) may be centred anywhere along it.
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector3d hi = -lo;
-  for (Eigen::Index i = 0; i < points.rows(); ++i) {
-    const Eigen::Vector3d c = superquadric.world_to_canonical(points.row(i).transpose());
-    if (!c.allFinite()) continue;
-    lo = lo.cwiseMin(c);
-    hi = hi.cwiseMax(c);
-  }
+  Eigen::Vector3d lo, hi;
+  canonical_extent(superquadric, points, lo, hi);
   if (!((hi - lo).array() > 0.0).all()) return ends;
   const Eigen::Vector3d mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
   for (const Eigen::MatrixXd& loop : loops) {
