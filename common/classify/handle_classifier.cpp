@@ -28,6 +28,16 @@ void check_code(const PartCode& code, const TwoPartExample& e) {
   }
 }
 
+// 0..n-1 in a fixed-seed Fisher-Yates order, with our own index draws from std::mt19937_64
+// (whose sequence the standard fixes; std::shuffle's use of it is not portable).
+std::vector<size_t> seeded_order(size_t n, std::uint64_t seed) {
+  std::vector<size_t> order(n);
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::mt19937_64 rng(seed);
+  for (size_t i = n; i > 1; --i) std::swap(order[i - 1], order[static_cast<size_t>(rng() % i)]);
+  return order;
+}
+
 void put_row(cv::Mat& m, int row, const PartCode& a, const PartCode& b) {
   for (int i = 0; i < kPartCodeSize; ++i) {
     m.at<float>(row, i) = static_cast<float>(a(i));
@@ -56,8 +66,11 @@ HandleClassifier HandleClassifier::train(const std::vector<TwoPartExample>& exam
   const int n = static_cast<int>(examples.size());
   cv::Mat samples(2 * n, kPairCodeSize, CV_32F);
   cv::Mat responses(2 * n, 1, CV_32F);
+  // The rows in an order drawn from the seed: OpenCV's back-propagation visits them from a
+  // generator of its own with a fixed state, so the seed acts through the order alone.
+  const std::vector<size_t> order = seeded_order(examples.size(), options.seed);
   for (int i = 0; i < n; ++i) {
-    const TwoPartExample& e = examples[static_cast<size_t>(i)];
+    const TwoPartExample& e = examples[order[static_cast<size_t>(i)]];
     check_code(e.first, e);
     check_code(e.second, e);
     if (e.grasped != 0 && e.grasped != 1) {
@@ -215,11 +228,7 @@ CrossValidationResult cross_validate(const std::vector<TwoPartExample>& examples
     throw std::invalid_argument("cross_validate: need folds >= 2 and at least as many examples, got folds = " +
                                 std::to_string(folds) + ", examples = " + std::to_string(examples.size()));
   }
-  // Fixed-seed Fisher-Yates with our own index draws (portable, unlike std::shuffle).
-  std::vector<size_t> order(examples.size());
-  std::iota(order.begin(), order.end(), size_t{0});
-  std::mt19937_64 rng(options.seed);
-  for (size_t i = order.size() - 1; i > 0; --i) std::swap(order[i], order[static_cast<size_t>(rng() % (i + 1))]);
+  const std::vector<size_t> order = seeded_order(examples.size(), options.seed);
   CrossValidationResult result;
   result.folds = folds;
   for (int f = 0; f < folds; ++f) {

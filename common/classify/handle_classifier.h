@@ -27,10 +27,11 @@ struct HandleClassifierOptions {
   double momentum = 0.1;         ///< back-propagation momentum (OpenCV bpMomentScale)
   int max_epochs = 1500;         ///< passes over the training pairs at most
   double epsilon = 1e-7;         ///< stop when the error changes by less than this between epochs
-  /// The cross-validation fold shuffle (cross_validate), and cv::theRNG() before training.
-  /// OpenCV 4.6's ANN_MLP draws its initial weights and back-propagation order from a generator
-  /// of its own with a fixed state, so the network does not depend on this seed (seeds 1, 2 and
-  /// 12345 give identical outputs); it depends on the examples and their order only.
+  /// The order of the training rows (a Fisher-Yates shuffle by this seed), the cross-validation
+  /// fold shuffle (cross_validate), and cv::theRNG() before training. OpenCV 4.6's ANN_MLP draws
+  /// its initial weights and back-propagation order from a generator of its own with a fixed
+  /// state, so the seed acts on the network through the row order alone; the same examples in
+  /// the same order with the same seed give the same network.
   std::uint64_t seed = 1;
 };
 

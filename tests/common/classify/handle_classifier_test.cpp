@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -40,6 +42,23 @@ TEST(HandleClassifier, TrainingIsDeterministicUnderTheSeed) {
   const HandleClassifier b = HandleClassifier::train(small, options);
   for (const TwoPartExample& e : small) EXPECT_EQ(a.output(e.first, e.second), b.output(e.first, e.second));
   EXPECT_EQ(a.version(), "handle-mlp/1 16-5-1 seed=11 examples=96 epochs=300");
+  // Another seed draws another row order, hence another network (OpenCV's own generator is fixed).
+  options.seed = 12;
+  const HandleClassifier c = HandleClassifier::train(small, options);
+  double largest_difference = 0.0;
+  for (const TwoPartExample& e : small) {
+    largest_difference = std::max(largest_difference, std::abs(a.output(e.first, e.second) - c.output(e.first, e.second)));
+  }
+  EXPECT_GT(largest_difference, 1e-3);
+  // The examples in another order with the same seed are other rows in the network's order too.
+  std::vector<TwoPartExample> reversed(small.rbegin(), small.rend());
+  options.seed = 11;
+  const HandleClassifier d = HandleClassifier::train(reversed, options);
+  largest_difference = 0.0;
+  for (const TwoPartExample& e : small) {
+    largest_difference = std::max(largest_difference, std::abs(a.output(e.first, e.second) - d.output(e.first, e.second)));
+  }
+  EXPECT_GT(largest_difference, 1e-3);
 }
 
 TEST(HandleClassifier, SaveLoadRoundTrip) {
@@ -132,13 +151,12 @@ TEST(HandleClassifier, HeldOutMultiPartObjects) {
   }
 }
 
-// Not yet (ground-truth model, seed 1): wine glass 17 / 20, champagne flute 14 / 20 (a flute's
+// Not yet (ground-truth model, seed 1): wine glass 16 / 20, champagne flute 15 / 20 (a flute's
 // tall narrow bowl on a stem half its height is near both the maraca, whose thin handle beats an
 // elongated round head, and the screwdriver, whose thick handle beats a thin shaft), claw hammer
 // 0 / 20 (the cane's crook teaches that a small bent part at the end of a long shaft is
 // grasped; a curved knife blade does not outweigh it). These counts move by several variants
-// with the order of the training rows alone (another shuffle of the same rows: wine glass 3,
-// flute 4). Open item of issue 5.
+// with the order of the training rows alone, i.e. with the seed. Open item of issue 5.
 TEST(HandleClassifier, DISABLED_HeldOutMultiPartObjectsOpenCases) {
   for (const std::string name : {"wine_glass", "champagne_flute", "claw_hammer"}) {
     EXPECT_EQ(held_out_right(name), 20) << name;
@@ -195,11 +213,11 @@ TEST(HandleClassifier, CommittedModelFindsHeldOutHandlesThroughThePipeline) {
 }
 
 // Not yet through the pipeline (committed model): champagne flute 18 / 20, tapered mug 19,
-// knife with bolster 17, claw hammer 17. Segmentation alone loses tapered mug 9 and knife 7 (one
-// part) and flute 12 (its stem merged); the network picks a flute's bowl (3), a claw (8, 20), a
-// claw hammer's head (13), a knife's bolster (20) and blade (9). Before rigid parts kept their odd size on z and parts cut at both ends were
-// coded flat (part_code.h, part_model.h): wine glass 13, flute 8, mug 19, knife 17, claw 13.
-// Open item of issue 5.
+// knife with bolster 18, claw hammer 18. Segmentation alone loses tapered mug 9 and knife 7 (one
+// part) and flute 12 (its stem merged); the network picks a flute's bowl (3), a claw (20), a
+// claw hammer's head (13) and a knife's bolster (11). Before rigid parts kept their odd size on
+// z and parts cut at both ends were coded flat (part_code.h, part_model.h): wine glass 13,
+// flute 8, mug 19, knife 17, claw 13. Open item of issue 5.
 TEST(HandleClassifier, DISABLED_CommittedModelFindsHeldOutHandlesThroughThePipelineOpenCases) {
   const HandleClassifier* model = committed_model();
   if (model == nullptr) GTEST_SKIP() << "no committed model";
