@@ -1,0 +1,157 @@
+// classifier_bench: the handle classifier's held-out multi-part objects (thesis 5.1.2) through the
+// product path (meshed as the training objects are, segment -> fit -> code), scored by networks
+// trained from one feature cache under several seeds, which order the training rows
+// (HandleClassifierOptions::seed): how far a result rests on the coding and the archetypes, and how
+// far on one training order. Prints a markdown table; not a ctest.
+//
+//   classifier_bench [--features FEATURES.csv] [--seeds K] [--variants V] [--save-models DIR]
+//
+// --features defaults to the committed cache (common/classify/model/training_features.csv); seeds
+// 1..K (default 6); variants 1..V of each held-out object with seed 2024, as the tests (default
+// 20); --save-models writes DIR/handle_model_seedS.yml for `gbc eval-handle --model`. A variant is
+// right when most vertices of the chosen part carry the generator's grasped label (as
+// HandleClassifier.CommittedModelFindsHeldOutHandlesThroughThePipeline counts).
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "classify/handle_classifier.h"
+#include "classify/mesh_handle.h"
+#include "classify/training_archetypes.h"
+#include "classify/training_features.h"
+#include "shapes/synthetic_object.h"
+
+namespace {
+
+using namespace gbc;
+
+// One held-out variant as the pipeline codes it.
+struct CodedObject {
+  std::string name;
+  int variant = 0;
+  Eigen::MatrixXd codes;       // 8 x S
+  std::vector<int> label;      // per segmented part: the generator label most of its vertices carry
+  int grasped = 0;             // the generator's grasped label
+};
+
+CodedObject code_held_out(const std::string& name, int variant, const HandleClassifier& any_model) {
+  SyntheticObjectOptions gen;
+  gen.target_vertices = TrainingFeatureOptions{}.target_vertices;
+  const LabelledObjectSpec s = make_held_out_object(name, variant, 2024);
+  const SyntheticObject o = make_superquadric_assembly(s.category, s.parts, s.part_names, gen);
+  const MeshHandle h = find_mesh_handle(o.mesh.vertices(), o.mesh.faces(), any_model);  // codes do not depend on it
+  CodedObject c;
+  c.name = name;
+  c.variant = variant;
+  c.codes = h.codes;
+  c.grasped = s.grasped;
+  std::vector<std::map<int, int>> votes(static_cast<size_t>(h.codes.cols()));
+  for (Eigen::Index i = 0; i < o.vertex_labels.size(); ++i) {
+    const int part = h.segmentation.vertex_labels(i);
+    if (part >= 0 && part < h.codes.cols()) ++votes[static_cast<size_t>(part)][o.vertex_labels(i)];
+  }
+  for (const auto& v : votes) {
+    int label = -1, most = 0;
+    for (const auto& [l, count] : v) {
+      if (count > most) {
+        most = count;
+        label = l;
+      }
+    }
+    c.label.push_back(label);
+  }
+  return c;
+}
+
+int run(int argc, char** argv) {
+  std::string features_path = std::string(GBC_SOURCE_DIR) + "/common/classify/model/training_features.csv";
+  std::string save_dir;
+  int seeds = 6, variants = 20;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (a == "--features" && has_value) {
+      features_path = argv[++i];
+    } else if (a == "--seeds" && has_value) {
+      seeds = std::atoi(argv[++i]);
+    } else if (a == "--variants" && has_value) {
+      variants = std::atoi(argv[++i]);
+    } else if (a == "--save-models" && has_value) {
+      save_dir = argv[++i];
+    } else {
+      std::fprintf(stderr,
+                   "usage: classifier_bench [--features FEATURES.csv] [--seeds K] [--variants V] "
+                   "[--save-models DIR]\n");
+      return 2;
+    }
+  }
+  if (seeds < 1 || variants < 1) {
+    std::fprintf(stderr, "classifier_bench: --seeds and --variants must be >= 1, got %d and %d\n", seeds, variants);
+    return 2;
+  }
+  const TrainingFeatures features = read_training_features_csv(features_path);
+  std::vector<HandleClassifier> models;
+  for (int s = 1; s <= seeds; ++s) {
+    HandleClassifierOptions options;
+    options.seed = static_cast<std::uint64_t>(s);
+    models.push_back(HandleClassifier::train(features.examples, options));
+    if (!save_dir.empty()) models.back().save(save_dir + "/handle_model_seed" + std::to_string(s) + ".yml");
+    std::fprintf(stderr, "trained seed %d: %.2f %% of the training examples right\n", s,
+                 100.0 * classification_accuracy(models.back(), features.examples));
+  }
+  std::vector<CodedObject> objects;
+  for (const std::string& name : list_held_out_objects()) {
+    for (int v = 1; v <= variants; ++v) objects.push_back(code_held_out(name, v, models.front()));
+    std::fprintf(stderr, "coded %s\n", name.c_str());
+  }
+  std::printf("Held-out objects right of %d variants, features %s (%zu examples)\n\n", variants,
+              features_path.c_str(), features.examples.size());
+  std::printf("| object |");
+  for (int s = 1; s <= seeds; ++s) std::printf(" seed %d |", s);
+  std::printf(" segmentation lost it |\n|---|");
+  for (int s = 0; s <= seeds; ++s) std::printf("---|");
+  std::printf("\n");
+  std::vector<int> totals(static_cast<size_t>(seeds), 0);
+  for (const std::string& name : list_held_out_objects()) {
+    std::printf("| %s |", name.c_str());
+    for (int s = 0; s < seeds; ++s) {
+      int right = 0;
+      for (const CodedObject& o : objects) {
+        if (o.name != name) continue;
+        const HandleChoice c = models[static_cast<size_t>(s)].choose(o.codes);
+        right += o.label[static_cast<size_t>(c.handle)] == o.grasped ? 1 : 0;
+      }
+      totals[static_cast<size_t>(s)] += right;
+      std::printf(" %d |", right);
+    }
+    int lost = 0;  // no segmented part is mostly the grasped one: no classifier can choose it
+    for (const CodedObject& o : objects) {
+      if (o.name == name) lost += std::count(o.label.begin(), o.label.end(), o.grasped) == 0 ? 1 : 0;
+    }
+    std::printf(" %d |\n", lost);
+  }
+  std::printf("| total |");
+  for (int t : totals) std::printf(" %d |", t);
+  std::vector<int> sorted = totals;
+  std::sort(sorted.begin(), sorted.end());
+  std::printf("  |\n\nmedian total %d of %zu (min %d, max %d)\n", sorted[sorted.size() / 2], objects.size(),
+              sorted.front(), sorted.back());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "classifier_bench: %s\n", e.what());
+    return 1;
+  }
+}
