@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <map>
 #include <limits>
 #include <random>
@@ -146,28 +145,30 @@ Superquadric with_axis_as_z(const Superquadric& sq, int axis) {
 }
 
 // The connected runs of a part's border vertices (edges of the part's faces joining two of them).
-std::vector<std::vector<int>> border_loops(const Eigen::Ref<const Eigen::MatrixXi>& faces, const std::vector<int>& part_faces,
-                                           const std::vector<char>& on_border, Eigen::Index vertex_count) {
-  std::vector<int> parent(static_cast<size_t>(vertex_count), -1);
-  std::function<int(int)> root = [&](int x) {
-    while (parent[static_cast<size_t>(x)] != x) x = parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
+std::vector<std::vector<int>> border_loops(const Eigen::Ref<const Eigen::MatrixXi>& faces,
+                                           const std::vector<int>& part_faces, const std::vector<char>& on_border,
+                                           Eigen::Index vertex_count) {
+  std::vector<int> parent(static_cast<size_t>(vertex_count), -1);  // -1: not on the border
+  auto up = [&parent](int x) -> int& { return parent[static_cast<size_t>(x)]; };
+  auto root = [&up](int x) {
+    while (up(x) != x) x = up(x) = up(up(x));  // path halving
     return x;
   };
   for (int f : part_faces) {
     for (int k = 0; k < 3; ++k) {
       const int v = faces(f, k);
-      if (on_border[static_cast<size_t>(v)] && parent[static_cast<size_t>(v)] < 0) parent[static_cast<size_t>(v)] = v;
+      if (on_border[static_cast<size_t>(v)] && up(v) < 0) up(v) = v;
     }
   }
   for (int f : part_faces) {
     for (int k = 0; k < 3; ++k) {
       const int v = faces(f, k), w = faces(f, (k + 1) % 3);
-      if (parent[static_cast<size_t>(v)] >= 0 && parent[static_cast<size_t>(w)] >= 0) parent[static_cast<size_t>(root(v))] = root(w);
+      if (up(v) >= 0 && up(w) >= 0) up(root(v)) = root(w);
     }
   }
   std::map<int, std::vector<int>> runs;
-  for (Eigen::Index v = 0; v < vertex_count; ++v) {
-    if (parent[static_cast<size_t>(v)] >= 0) runs[root(static_cast<int>(v))].push_back(static_cast<int>(v));
+  for (int v = 0; v < static_cast<int>(vertex_count); ++v) {
+    if (up(v) >= 0) runs[root(v)].push_back(v);
   }
   std::vector<std::vector<int>> loops;
   for (auto& [key, run] : runs) loops.push_back(std::move(run));

@@ -140,8 +140,10 @@ int run(int argc, char** argv) {
   for (int t : totals) std::printf(" %d |", t);
   std::vector<int> sorted = totals;
   std::sort(sorted.begin(), sorted.end());
-  std::printf("  |\n\nmedian total %d of %zu (min %d, max %d)\n", sorted[sorted.size() / 2], objects.size(),
-              sorted.front(), sorted.back());
+  const size_t n = sorted.size();
+  const double median = n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+  std::printf("  |\n\nmedian total %g of %zu (min %d, max %d)\n", median, objects.size(), sorted.front(),
+              sorted.back());
   return 0;
 }
 
