@@ -144,20 +144,24 @@ Superquadric with_axis_as_z(const Superquadric& sq, int axis) {
   return Superquadric(p);
 }
 
-// The connected runs of a part's border vertices (edges of the part's faces joining two of them).
+// The connected runs of a part's border vertices (edges of the part's faces joining two of
+// them). `parent` is #V scratch, all -1 on entry and on return.
 std::vector<std::vector<int>> border_loops(const Eigen::Ref<const Eigen::MatrixXi>& faces,
                                            const std::vector<int>& part_faces, const std::vector<char>& on_border,
-                                           Eigen::Index vertex_count) {
-  std::vector<int> parent(static_cast<size_t>(vertex_count), -1);  // -1: not on the border
+                                           std::vector<int>& parent) {
   auto up = [&parent](int x) -> int& { return parent[static_cast<size_t>(x)]; };
   auto root = [&up](int x) {
     while (up(x) != x) x = up(x) = up(up(x));  // path halving
     return x;
   };
+  std::vector<int> members;  // the part's border vertices, once each
   for (int f : part_faces) {
     for (int k = 0; k < 3; ++k) {
       const int v = faces(f, k);
-      if (on_border[static_cast<size_t>(v)] && up(v) < 0) up(v) = v;
+      if (on_border[static_cast<size_t>(v)] && up(v) < 0) {
+        up(v) = v;
+        members.push_back(v);
+      }
     }
   }
   for (int f : part_faces) {
@@ -166,10 +170,10 @@ std::vector<std::vector<int>> border_loops(const Eigen::Ref<const Eigen::MatrixX
       if (up(v) >= 0 && up(w) >= 0) up(root(v)) = root(w);
     }
   }
+  std::sort(members.begin(), members.end());
   std::map<int, std::vector<int>> runs;
-  for (int v = 0; v < static_cast<int>(vertex_count); ++v) {
-    if (up(v) >= 0) runs[root(v)].push_back(v);
-  }
+  for (int v : members) runs[root(v)].push_back(v);
+  for (int v : members) up(v) = -1;
   std::vector<std::vector<int>> loops;
   for (auto& [key, run] : runs) loops.push_back(std::move(run));
   return loops;
@@ -222,6 +226,7 @@ std::vector<PartModel> model_mesh_parts(const Eigen::Ref<const Eigen::MatrixXd>&
       else if (label != face_labels(f)) shared[static_cast<size_t>(v)] = 1;
     }
   }
+  std::vector<int> loop_scratch(static_cast<size_t>(vertices.rows()), -1);
   std::vector<PartModel> models;
   for (int p = 0; p < parts; ++p) {
     Eigen::MatrixXd points =
@@ -239,7 +244,7 @@ std::vector<PartModel> model_mesh_parts(const Eigen::Ref<const Eigen::MatrixXd>&
                   ? bound_to_points(m.fit.superquadric, points, options.size_bound, options.open_end_factor)
                   : m.fit.superquadric;
     std::vector<Eigen::MatrixXd> loops;
-    for (const std::vector<int>& run : border_loops(faces, part_faces[static_cast<size_t>(p)], shared, vertices.rows())) {
+    for (const std::vector<int>& run : border_loops(faces, part_faces[static_cast<size_t>(p)], shared, loop_scratch)) {
       Eigen::MatrixXd loop(static_cast<Eigen::Index>(run.size()), 3);
       for (size_t k = 0; k < run.size(); ++k) loop.row(static_cast<Eigen::Index>(k)) = vertices.row(run[k]);
       loops.push_back(std::move(loop));

@@ -171,13 +171,13 @@ void HandshakeWatch::on_participant_discovery(eprosima::fastdds::dds::DomainPart
       it->second.name = info.info.m_participantName.to_string();
       it->second.secured = !info.info.identity_token_.class_id().empty();
       if (added && !it->second.name.empty()) {
-        const auto gone = vanished_pending_.find(it->second.name);
-        bool succeeds = gone != vanished_pending_.end() && now - gone->second < kVanishedPendingMemory;
-        for (const auto& [other_key, other] : peers_) {
-          succeeds = succeeds || (other_key != key && other.name == it->second.name && other.secured &&
-                                  !other.authorized && !other.rejected);
-        }
-        it->second.succeeds_pending = succeeds;
+        const std::string& name = it->second.name;
+        const auto gone = vanished_pending_.find(name);
+        it->second.succeeds_pending =
+            (gone != vanished_pending_.end() && now - gone->second < kVanishedPendingMemory) ||
+            std::any_of(peers_.begin(), peers_.end(), [&](const auto& other) {
+              return other.first != key && other.second.name == name && other.second.pending();
+            });
       }
       break;
     }
@@ -186,7 +186,7 @@ void HandshakeWatch::on_participant_discovery(eprosima::fastdds::dds::DomainPart
       const auto it = peers_.find(key);
       if (it == peers_.end()) break;
       const WatchedPeer& peer = it->second;
-      if (peer.secured && !peer.authorized && !peer.rejected && !peer.name.empty()) {
+      if (peer.pending() && !peer.name.empty()) {
         const auto now = std::chrono::steady_clock::now();
         for (auto old = vanished_pending_.begin(); old != vanished_pending_.end();) {
           old = now - old->second >= kVanishedPendingMemory ? vanished_pending_.erase(old) : std::next(old);
@@ -221,7 +221,7 @@ std::vector<WatchedPeer> HandshakeWatch::stalled(std::chrono::steady_clock::dura
   std::vector<WatchedPeer> found;
   std::lock_guard<std::mutex> lock(mutex_);
   for (const auto& [key, peer] : peers_) {
-    if (peer.secured && !peer.authorized && !peer.rejected && now - peer.announced >= grace) found.push_back(peer);
+    if (peer.pending() && now - peer.announced >= grace) found.push_back(peer);
   }
   return found;
 }
@@ -239,8 +239,9 @@ std::vector<WatchedPeer> HandshakeWatch::due(const std::string& own_prefix, std:
   std::vector<WatchedPeer> found;
   std::lock_guard<std::mutex> lock(mutex_);
   for (const auto& [key, peer] : peers_) {
-    const bool pending = peer.secured && !peer.authorized && !peer.rejected;
-    if (pending && now - peer.announced >= stall_wait(peer, own_prefix, own_start, restarted, grace)) found.push_back(peer);
+    if (peer.pending() && now - peer.announced >= stall_wait(peer, own_prefix, own_start, restarted, grace)) {
+      found.push_back(peer);
+    }
   }
   return found;
 }

@@ -35,6 +35,9 @@ struct WatchedPeer {
                                   ///< still pending when it vanished (or is still pending): its restart
   std::chrono::steady_clock::time_point announced;  ///< when its first announcement was seen
   std::chrono::steady_clock::time_point authorized_at;  ///< when it was authorized (if it was)
+
+  /// A secured peer neither authorized nor rejected: its handshake has not ended (yet).
+  bool pending() const { return secured && !authorized && !rejected; }
 };
 
 /// When a participant (created at `own_start`, GUID prefix `own_prefix`; `restarted`: its

@@ -17,7 +17,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -25,6 +24,7 @@
 #include "classify/mesh_handle.h"
 #include "classify/training_archetypes.h"
 #include "classify/training_features.h"
+#include "held_out_mesh.h"
 #include "shapes/synthetic_object.h"
 
 namespace {
@@ -41,31 +41,15 @@ struct CodedObject {
 };
 
 CodedObject code_held_out(const std::string& name, int variant, const HandleClassifier& any_model) {
-  SyntheticObjectOptions gen;
-  gen.target_vertices = TrainingFeatureOptions{}.target_vertices;
   const LabelledObjectSpec s = make_held_out_object(name, variant, 2024);
-  const SyntheticObject o = make_superquadric_assembly(s.category, s.parts, s.part_names, gen);
+  const SyntheticObject o = gbc_test::mesh_as_trained(s);
   const MeshHandle h = find_mesh_handle(o.mesh.vertices(), o.mesh.faces(), any_model);  // codes do not depend on it
   CodedObject c;
   c.name = name;
   c.variant = variant;
   c.codes = h.codes;
   c.grasped = s.grasped;
-  std::vector<std::map<int, int>> votes(static_cast<size_t>(h.codes.cols()));
-  for (Eigen::Index i = 0; i < o.vertex_labels.size(); ++i) {
-    const int part = h.segmentation.vertex_labels(i);
-    if (part >= 0 && part < h.codes.cols()) ++votes[static_cast<size_t>(part)][o.vertex_labels(i)];
-  }
-  for (const auto& v : votes) {
-    int label = -1, most = 0;
-    for (const auto& [l, count] : v) {
-      if (count > most) {
-        most = count;
-        label = l;
-      }
-    }
-    c.label.push_back(label);
-  }
+  c.label = gbc_test::majority_labels(h.segmentation.vertex_labels, o.vertex_labels, static_cast<int>(h.codes.cols()));
   return c;
 }
 

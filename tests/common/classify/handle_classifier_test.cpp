@@ -11,10 +11,10 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <map>
 #include <memory>
 
 #include "classify/mesh_handle.h"
+#include "held_out_mesh.h"
 #include "classify/training_archetypes.h"
 #include "classify/training_features.h"
 #include "shapes/synthetic_object.h"
@@ -178,25 +178,14 @@ const HandleClassifier* committed_model() {
 // find_mesh_handle (segment -> fit each part -> code -> tournament). A hit when most vertices
 // of the chosen part belong to the generator's grasped part.
 int held_out_right_through_pipeline(const HandleClassifier& model, const std::string& name) {
-  SyntheticObjectOptions gen;
-  gen.target_vertices = TrainingFeatureOptions{}.target_vertices;
   int right = 0;
   for (int v = 1; v <= 20; ++v) {
     const LabelledObjectSpec s = make_held_out_object(name, v, 2024);
-    const SyntheticObject o = make_superquadric_assembly(s.category, s.parts, s.part_names, gen);
+    const SyntheticObject o = gbc_test::mesh_as_trained(s);
     const MeshHandle h = find_mesh_handle(o.mesh.vertices(), o.mesh.faces(), model);
-    std::map<int, int> votes;  // generator label -> vertices of the chosen part
-    for (Eigen::Index i = 0; i < o.vertex_labels.size(); ++i) {
-      if (h.segmentation.vertex_labels(i) == h.choice.handle) ++votes[o.vertex_labels(i)];
-    }
-    int label = -1, most = 0;
-    for (const auto& [l, count] : votes) {
-      if (count > most) {
-        most = count;
-        label = l;
-      }
-    }
-    right += label == s.grasped ? 1 : 0;
+    const std::vector<int> label =
+        gbc_test::majority_labels(h.segmentation.vertex_labels, o.vertex_labels, static_cast<int>(h.codes.cols()));
+    right += label[static_cast<size_t>(h.choice.handle)] == s.grasped ? 1 : 0;
   }
   return right;
 }

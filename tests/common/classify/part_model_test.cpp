@@ -7,6 +7,7 @@
 
 #include "classify/part_code.h"
 #include "classify/training_archetypes.h"
+#include "held_out_mesh.h"
 #include "shapes/synthetic_object.h"
 #include "superquadric/superquadric_sampling.h"
 
@@ -93,13 +94,6 @@ TEST(PartModel, BoundToPointsCodesAnOpenTubeWithFlatEnds) {
   EXPECT_EQ(bound_to_points(Superquadric(q), tube, 1.1, 2.0).e1(), 1.4);
 }
 
-// The object meshed as the training objects are (3000 vertices), with the generator's labels.
-SyntheticObject mesh_as_trained(const LabelledObjectSpec& spec) {
-  SyntheticObjectOptions gen;
-  gen.target_vertices = 3000;
-  return make_superquadric_assembly(spec.category, spec.parts, spec.part_names, gen);
-}
-
 // n points on a circle of radius r about the z axis at height z, from angle `from` to `to`.
 Eigen::MatrixXd arc_points(int n, double r, double z, double from = 0.0, double to = 2.0 * M_PI) {
   Eigen::MatrixXd p(n, 3);
@@ -144,7 +138,7 @@ TEST(PartModel, AStemCutAtBothEndsIsCodedFlatAlongItsLength) {
   // bowl and the foot across its whole section, the foot and the bowl meet it on one side.
   const LabelledObjectSpec spec = make_held_out_object("wine_glass", 0, 1);
   ASSERT_EQ(spec.part_names, (std::vector<std::string>{"bowl", "stem", "foot"}));
-  const SyntheticObject o = mesh_as_trained(spec);
+  const SyntheticObject o = gbc_test::mesh_as_trained(spec);
   const std::vector<PartModel> m =
       model_mesh_parts(o.mesh.vertices(), o.mesh.faces(), o.vertex_labels, o.face_labels, 3);
   ASSERT_EQ(m.size(), 3u);
@@ -166,7 +160,7 @@ TEST(PartModel, AStemCutAtBothEndsIsCodedFlatAlongItsLength) {
 
 TEST(PartModel, ModelsEveryPartOfALabelledMesh) {
   const LabelledObjectSpec spec = make_training_object("screwdriver", 0, 1);
-  const SyntheticObject o = mesh_as_trained(spec);
+  const SyntheticObject o = gbc_test::mesh_as_trained(spec);
   const std::vector<PartModel> m =
       model_mesh_parts(o.mesh.vertices(), o.mesh.faces(), o.vertex_labels, o.face_labels, 2);
   ASSERT_EQ(m.size(), 2u);
