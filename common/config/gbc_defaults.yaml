@@ -12,6 +12,9 @@ segmenter:                              # SegmenterOptions (common/pipeline/segm
     max_rings: 6                        # widest neighbourhood the density rule may reach (thesis: 6 for laser scans), [1, 64]
     max_boundary_fraction: 0.5          # rings: one ring fewer while boundary vertices cover more than this fraction of the area, (0, 1]
     patch_radius_fraction: 0.1          # radius patch: largest disc radius as a fraction of sqrt(area of the vertex's component), (0, 1]
+    min_patch_radius_fraction: 0.03     # radius patch: narrowest radius fraction a leaking band may narrow it to, (0, 1]
+    patch_narrowing: 0.7                # radius patch: one part per component with the boundary over leaking_boundary_fraction (a leaking band): features again at this x the radius, (0, 1)
+    leaking_boundary_fraction: 0.05     # radius patch: boundary area fraction from which one part per component counts as a leak, [0, 1]
     patch_stop_coherence: 0.6           # radius patch: the disc stops growing before |sum A n| / sum A would fall below this (thin parts), [0, 1]
     noise_roughness_ratio: 0.5          # noisy when 5 Taubin steps leave less than this fraction of the one-ring roughness (and it exceeds half the concaveness threshold), (0, 1]
     denoise_iterations: 20              # Taubin iterations on a noisy mesh before its features; 0: never (nor detected), [0, 1000]

@@ -42,6 +42,9 @@ void chen_fields(Visitor& v, Options& o) {
   v.integer("max_rings", o.max_rings, 1, 64);
   v.number("max_boundary_fraction", o.max_boundary_fraction, unit_open_closed);
   v.number("patch_radius_fraction", o.patch_radius_fraction, unit_open_closed);
+  v.number("min_patch_radius_fraction", o.min_patch_radius_fraction, unit_open_closed);
+  v.number("patch_narrowing", o.patch_narrowing, NumberRange::between(0.0, true, 1.0, true));
+  v.number("leaking_boundary_fraction", o.leaking_boundary_fraction, unit_closed);
   v.number("patch_stop_coherence", o.patch_stop_coherence, unit_closed);
   v.number("noise_roughness_ratio", o.noise_roughness_ratio, unit_open_closed);
   v.integer("denoise_iterations", o.denoise_iterations, 0, 1000);

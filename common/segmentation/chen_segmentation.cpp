@@ -39,6 +39,11 @@ void check_options(const ChenSegmentationOptions& o) {
   if (o.max_rings < 1 || o.max_rings > 64) bad("max_rings (1..64)", o.max_rings);
   fraction("max_boundary_fraction (0, 1]", o.max_boundary_fraction);
   fraction("patch_radius_fraction (0, 1]", o.patch_radius_fraction);
+  fraction("min_patch_radius_fraction (0, 1]", o.min_patch_radius_fraction);
+  if (!(o.patch_narrowing > 0.0 && o.patch_narrowing < 1.0)) bad("patch_narrowing (0, 1)", o.patch_narrowing);
+  if (!(o.leaking_boundary_fraction >= 0.0 && o.leaking_boundary_fraction <= 1.0)) {
+    bad("leaking_boundary_fraction [0, 1]", o.leaking_boundary_fraction);
+  }
   if (!(o.patch_stop_coherence >= 0.0 && o.patch_stop_coherence <= 1.0)) {
     bad("patch_stop_coherence [0, 1]", o.patch_stop_coherence);
   }
@@ -85,8 +90,28 @@ class ChenRun {
   }
 
   MeshSegmentation run(std::chrono::steady_clock::time_point start) {
-    choose_and_classify();
+    const ChenSegmentationOptions& o = options_;
+    const bool patch = choose_and_classify();
     d_.seconds_features = seconds_since(start);
+    MeshSegmentation s = regions_and_merging(start);
+    // A band that separates nothing although it covers part of the surface leaked around a part
+    // thinner than the patch: narrow the patch until a part separates (or the floor is reached).
+    double fraction = o.patch_radius_fraction;
+    while (patch && static_cast<int>(s.parts.size()) <= d_.components &&
+           d_.boundary_area_fraction >= o.leaking_boundary_fraction &&
+           fraction * o.patch_narrowing >= o.min_patch_radius_fraction) {
+      fraction *= o.patch_narrowing;
+      ++d_.patch_narrowed;
+      const auto features_start = std::chrono::steady_clock::now();
+      patch_path(d_.noisy, fraction);
+      d_.seconds_features += seconds_since(features_start);
+      s = regions_and_merging(start);
+    }
+    return s;
+  }
+
+ private:
+  MeshSegmentation regions_and_merging(std::chrono::steady_clock::time_point start) {
     const auto regions_start = std::chrono::steady_clock::now();
     d_.boundary_vertices = static_cast<int>(std::count(is_boundary_.begin(), is_boundary_.end(), 1));
     d_.concaveness_threshold = options_.concaveness_threshold;
@@ -100,12 +125,12 @@ class ChenRun {
                                                 options_.min_part_area_fraction, d_, start);
   }
 
- private:
-  void choose_and_classify() {
+  // Features and boundary by the neighbourhood rule; true when the radius patch was used.
+  bool choose_and_classify() {
     const ChenSegmentationOptions& o = options_;
     if (o.rings > 0 || o.neighbourhood == ChenNeighbourhood::kRingsFromDensity) {
       rings_path();
-      return;
+      return false;
     }
     // Noise first: it decides the neighbourhood whatever the tessellation.
     const bool noisy = o.denoise_iterations > 0 && noise_test();
@@ -113,10 +138,11 @@ class ChenRun {
       d_.edge_spread = segmentation_detail::edge_length_spread(vertices_, adjacency_);
       if (d_.edge_spread > o.adaptive_edge_spread) {
         rings_path();
-        return;
+        return false;
       }
     }
-    patch_path(noisy);
+    patch_path(noisy, o.patch_radius_fraction);
+    return true;
   }
 
   // Vertex noise loses most of its one-ring roughness to a few Taubin steps; geometry does not.
@@ -195,7 +221,7 @@ class ChenRun {
 
   // Geodesic radius patch: a fixed fraction of the object's own size, sqrt(area) of the
   // vertex's component, whatever its tessellation; on the smoothed mesh when noisy.
-  void patch_path(bool noisy) {
+  void patch_path(bool noisy, double radius_fraction) {
     const ChenSegmentationOptions& o = options_;
     d_.rings = 0;
     d_.noisy = noisy;
@@ -214,8 +240,9 @@ class ChenRun {
     std::vector<double> component_area(static_cast<std::size_t>(d_.components), 0.0);
     for (int v = 0; v < n_; ++v) component_area[static_cast<std::size_t>(component_[static_cast<std::size_t>(v)])] += cells(v);
     Eigen::VectorXd radius_of(n_);
+    d_.patch_radius = 0.0;
     for (int v = 0; v < n_; ++v) {
-      radius_of(v) = o.patch_radius_fraction * std::sqrt(component_area[static_cast<std::size_t>(component_[static_cast<std::size_t>(v)])]);
+      radius_of(v) = radius_fraction * std::sqrt(component_area[static_cast<std::size_t>(component_[static_cast<std::size_t>(v)])]);
       d_.patch_radius = std::max(d_.patch_radius, radius_of(v));
     }
     PatchFeaturesOptions patch_options;

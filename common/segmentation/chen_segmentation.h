@@ -27,6 +27,9 @@ struct ChenSegmentationOptions {
   int max_rings = 6;                    ///< widest neighbourhood the density rule may reach (thesis: 6 for laser scans)
   double max_boundary_fraction = 0.5;   ///< rings from density: one ring fewer while boundary vertices cover more than this fraction of the area (plateaus are bands between parts, not most of the surface)
   double patch_radius_fraction = 0.1;   ///< radius patch: a geodesic disc of radius at most this fraction of sqrt(area of the vertex's component) (scale- and density-free)
+  double min_patch_radius_fraction = 0.03; ///< radius patch: narrowest radius fraction the leak rule below may reach; >= patch_radius_fraction: never narrowed
+  double patch_narrowing = 0.7;         ///< radius patch: when the boundary covers at least leaking_boundary_fraction of the area yet every component ends as one part (the band leaks: a handle or blade thinner than the patch joins its neighbour through a gap), the features are taken again at this factor of the radius, while it stays at or above min_patch_radius_fraction, (0, 1)
+  double leaking_boundary_fraction = 0.05; ///< radius patch: the boundary area fraction above which one part per component counts as a leaking band, not a one-part object (a smooth object has none), [0, 1]
   double patch_stop_coherence = 0.6;    ///< radius patch: the disc stops growing (nearest vertices first) before |sum A n| / sum A would fall below this, so around a part thinner than the radius it keeps to one side and its average plane stays meaningful (a cylinder patch reaching +-1.5 rad around: sin(t) / t = 0.66); the local scale of thin handles, stems and shafts
   double noise_roughness_ratio = 0.5;   ///< kAuto and radius patch: the mesh is noisy when 5 Taubin steps leave less than this fraction of its one-ring roughness (median |d_s| / r) and that roughness exceeds half the concaveness threshold: geometry keeps its roughness under smoothing (0.73-3.1 on the clean synthetic, Princeton and workshop meshes rough enough to count), vertex noise loses it (0.26-0.40 at 0.5 % noise)
   int denoise_iterations = 20;          ///< a noisy mesh is Taubin-smoothed (taubin_smooth) this many times before its features; 0: never (nor detected)
@@ -58,7 +61,11 @@ int ring_count_for_density(int num_vertices);
 ///       a geodesic disc of patch_radius_fraction * sqrt(component area) that stops growing
 ///       before its normals cancel (patch_stop_coherence), so it keeps to one side of a handle
 ///       or stem thinner than the radius. Rings there would shrink with the sampling density
-///       and miss smooth junctions (the Princeton cup: one part at one ring);
+///       and miss smooth junctions (the Princeton cup: one part at one ring). When that gives one
+///       part per component although the boundary covers leaking_boundary_fraction of the
+///       surface, the band leaked around a part thinner than the patch (a mug handle, a knife
+///       blade): the radius is narrowed by patch_narrowing, down to min_patch_radius_fraction,
+///       until a part separates;
 ///  2. features: Gaussian curvature K and signed concaveness d_s (eqs. 3.1-3.4) summed over the
 ///     neighbourhood (compute_ring_features / compute_patch_features);
 ///  3. boundary (plateau) vertices: concave (d_s / scale > concaveness_threshold) or hyperbolic

@@ -119,10 +119,11 @@ std::string to_json(const MeshSegmentation& s, double length_scale) {
   std::snprintf(buffer, sizeof buffer,
                 "\"patch_radius\": %.9g, \"patch_samples\": %d, \"mean_patch_vertices\": %.6g, "
                 "\"stopped_patches\": %d, \"boundary_area_fraction\": %.6g, \"rings_narrowed\": %d, "
+                "\"patch_narrowed\": %d, "
                 "\"edge_spread\": %.6g, \"roughness\": %.6g, \"roughness_ratio\": %.6g, \"noisy\": %s, "
                 "\"denoise_iterations\": %d, ",
                 d.patch_radius * length_scale, d.patch_samples, d.mean_patch_vertices,
-                d.stopped_patches, d.boundary_area_fraction, d.rings_narrowed, d.edge_spread,
+                d.stopped_patches, d.boundary_area_fraction, d.rings_narrowed, d.patch_narrowed, d.edge_spread,
                 d.roughness, d.roughness_ratio, d.noisy ? "true" : "false", d.denoise_iterations);
   out << buffer;
   std::snprintf(buffer, sizeof buffer,

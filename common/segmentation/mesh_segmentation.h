@@ -37,6 +37,7 @@ struct SegmentationDiagnostics {
   double concaveness_spread = 0.0;    ///< median absolute deviation of d_s / scale at the neighbourhood used (a noise level)
   double boundary_area_fraction = 0.0; ///< fraction of the surface area the boundary vertices cover
   int rings_narrowed = 0;             ///< rings taken off the density rule because the boundary covered too much (see max_boundary_fraction)
+  int patch_narrowed = 0;             ///< radius patch: times the radius was narrowed because the boundary band leaked (see patch_narrowing)
   int boundary_vertices = 0;          ///< vertices marked boundary (plateau) before growing / erosion
   int hyperbolic_vertices = 0;        ///< of them, marked by the curvature test
   int concave_vertices = 0;           ///< of them, marked by the concaveness test (Chen only)

@@ -128,6 +128,13 @@ int run(int argc, char** argv) {
   const double median = n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
   std::printf("  |\n\nmedian total %g of %zu (min %d, max %d)\n", median, objects.size(), sorted.front(),
               sorted.back());
+  // Which variants seed 1 gets wrong (object/variant, and the generator part it chose).
+  std::printf("seed 1 misses:");
+  for (const CodedObject& o : objects) {
+    const int chosen = o.label[static_cast<size_t>(models.front().choose(o.codes).handle)];
+    if (chosen != o.grasped) std::printf(" %s/%d (chose generator part %d)", o.name.c_str(), o.variant, chosen);
+  }
+  std::printf("\n");
   return 0;
 }
 

@@ -196,22 +196,22 @@ int held_out_right_through_pipeline(const HandleClassifier& model, const std::st
 TEST(HandleClassifier, CommittedModelFindsHeldOutHandlesThroughThePipeline) {
   const HandleClassifier* model = committed_model();
   if (model == nullptr) GTEST_SKIP() << "no committed model";
-  for (const std::string name : {"brandy_glass_with_stem", "wine_glass"}) {
+  for (const std::string name : {"brandy_glass_with_stem", "wine_glass", "tapered_mug"}) {
     EXPECT_EQ(held_out_right_through_pipeline(*model, name), 20) << name;
   }
 }
 
-// Not yet through the pipeline (committed model): champagne flute 18 / 20, tapered mug 19,
-// knife with bolster 18, claw hammer 18. Segmentation alone loses tapered mug 9 and knife 7 (one
-// part) and flute 12 (its stem merged); the network picks a flute's bowl (3), a claw (20), a
-// claw hammer's head (13) and a knife's bolster (11). Before rigid parts kept their odd size on
-// z and parts cut at both ends were coded flat (part_code.h, part_model.h): wine glass 13,
-// flute 8, mug 19, knife 17, claw 13. Open item of issue 5.
+// Not yet through the pipeline (committed model): champagne flute 18 / 20, knife with bolster
+// 19, claw hammer 18. Segmentation alone loses flute 12 (its stem merged); the network picks a
+// flute's bowl (3), a knife's bolster (20), a claw hammer's head (13) and a claw (20). Before the
+// radius patch narrowed a leaking band (chen_segmentation.h): mug 19 and knife 18 (segmentation
+// lost mug 9 and knife 7); before rigid parts kept their odd size on z and parts cut at both
+// ends were coded flat (part_code.h, part_model.h): wine glass 13, flute 8, mug 19, knife 17,
+// claw 13. Open item of issue 5.
 TEST(HandleClassifier, DISABLED_CommittedModelFindsHeldOutHandlesThroughThePipelineOpenCases) {
   const HandleClassifier* model = committed_model();
   if (model == nullptr) GTEST_SKIP() << "no committed model";
-  for (const std::string name :
-       {"champagne_flute", "tapered_mug", "knife_with_bolster", "claw_hammer"}) {
+  for (const std::string name : {"champagne_flute", "knife_with_bolster", "claw_hammer"}) {
     EXPECT_EQ(held_out_right_through_pipeline(*model, name), 20) << name;
   }
 }

@@ -19,6 +19,9 @@ inline void expect_equal(const ChenSegmentationOptions& a, const ChenSegmentatio
   EXPECT_EQ(a.max_rings, b.max_rings);
   EXPECT_EQ(a.max_boundary_fraction, b.max_boundary_fraction);
   EXPECT_EQ(a.patch_radius_fraction, b.patch_radius_fraction);
+  EXPECT_EQ(a.min_patch_radius_fraction, b.min_patch_radius_fraction);
+  EXPECT_EQ(a.patch_narrowing, b.patch_narrowing);
+  EXPECT_EQ(a.leaking_boundary_fraction, b.leaking_boundary_fraction);
   EXPECT_EQ(a.patch_stop_coherence, b.patch_stop_coherence);
   EXPECT_EQ(a.noise_roughness_ratio, b.noise_roughness_ratio);
   EXPECT_EQ(a.denoise_iterations, b.denoise_iterations);

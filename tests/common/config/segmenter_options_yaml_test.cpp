@@ -83,7 +83,8 @@ zhang:
 TEST(SegmenterOptionsYaml, UnknownKeyNamesKeySectionAndValidKeys) {
   EXPECT_EQ(load_error("chen: {ringz: 2}"),
             "unknown key 'ringz' in section segmenter.chen; valid keys: neighbourhood, rings, adaptive_edge_spread, "
-            "max_rings, max_boundary_fraction, patch_radius_fraction, patch_stop_coherence, "
+            "max_rings, max_boundary_fraction, patch_radius_fraction, min_patch_radius_fraction, patch_narrowing, "
+            "leaking_boundary_fraction, patch_stop_coherence, "
             "noise_roughness_ratio, denoise_iterations, saddle_balance, concaveness_threshold, curvature_threshold, "
             "use_curvature, min_part_area_fraction, threads");
   EXPECT_EQ(load_error("metod: zhang"), "unknown key 'metod' in section segmenter; valid keys: method, chen, zhang");

@@ -6,10 +6,14 @@
 #include <cmath>
 #include <set>
 #include <string>
+#include <utility>
 
+#include "classify/training_archetypes.h"
+#include "classify/training_features.h"
 #include "segmentation/segmentation_metrics.h"
 #include "shapes/gaussian_noise.h"
 #include "shapes/named_objects.h"
+#include "shapes/synthetic_object.h"
 #include "shapes/uv_sphere.h"
 
 namespace gbc {
@@ -202,6 +206,37 @@ TEST(ChenSegmentation, ConvexSphereIsOnePart) {
   EXPECT_TRUE(s.adjacency.empty());
 }
 
+// Held-out tapered mug 9 and knife with bolster 7 (the classifier's test objects, meshed as the
+// training set is): at a tenth of sqrt(area) the boundary band around the thin handle leaks and
+// the mesh ends as one part; narrowing the patch separates the handle.
+TEST(ChenSegmentation, ALeakingBandIsNarrowedUntilThePartSeparates) {
+  for (const auto& [name, variant] : {std::pair<const char*, int>{"tapered_mug", 9}, {"knife_with_bolster", 7}}) {
+    const LabelledObjectSpec spec = make_held_out_object(name, variant, 2024);
+    SyntheticObjectOptions gen;
+    gen.target_vertices = TrainingFeatureOptions{}.target_vertices;
+    const SyntheticObject o = make_superquadric_assembly(spec.category, spec.parts, spec.part_names, gen);
+    ChenSegmentationOptions fixed;
+    fixed.min_patch_radius_fraction = fixed.patch_radius_fraction;  // never narrowed
+    const MeshSegmentation before = segment_chen(o.mesh.vertices(), o.mesh.faces(), fixed);
+    EXPECT_EQ(before.num_parts(), 1) << name;
+    EXPECT_GE(before.diagnostics.boundary_area_fraction, fixed.leaking_boundary_fraction) << name;
+    EXPECT_EQ(before.diagnostics.patch_narrowed, 0) << name;
+    const MeshSegmentation after = segment_chen(o.mesh.vertices(), o.mesh.faces());
+    EXPECT_GE(after.diagnostics.patch_narrowed, 1) << name;
+    EXPECT_LT(after.diagnostics.patch_radius, before.diagnostics.patch_radius) << name;
+    ASSERT_GE(after.num_parts(), 2) << name;
+    EXPECT_GE(rand_index(after.vertex_labels, o.vertex_labels), 0.9) << name;
+  }
+}
+
+// A smooth one-part object has no band to leak: it is not narrowed (nor cut).
+TEST(ChenSegmentation, OnePartWithoutABandIsNotNarrowed) {
+  const TriangleMesh sphere = make_uv_sphere(0.05, 20, 40);
+  const MeshSegmentation s = segment_chen(sphere.vertices(), sphere.faces());
+  EXPECT_EQ(s.num_parts(), 1);
+  EXPECT_EQ(s.diagnostics.patch_narrowed, 0);
+}
+
 TEST(ChenSegmentation, OpenMeshGivesOnePartForAnOpenCap) {
   // A sphere with its northern cap cut away: the rim must not read as a part boundary.
   const TriangleMesh sphere = make_uv_sphere(0.05, 30, 60);
@@ -268,6 +303,16 @@ TEST(ChenSegmentation, BadInputThrowsWithTheValue) {
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("-1"), std::string::npos) << e.what();
+  }
+  for (const double narrowing : {0.0, 1.0}) {
+    ChenSegmentationOptions n;
+    n.patch_narrowing = narrowing;
+    try {
+      segment_chen(sphere.vertices(), sphere.faces(), n);
+      FAIL() << "no throw for patch_narrowing " << narrowing;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("patch_narrowing"), std::string::npos) << e.what();
+    }
   }
   Eigen::MatrixXi bad = sphere.faces();
   bad(0, 0) = 100000;
