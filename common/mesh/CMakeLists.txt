@@ -2,6 +2,7 @@
 target_sources(gbc_common PRIVATE
   triangle_mesh.cpp
   mass_properties.cpp
+  hidden_faces.cpp
   mesh_topology.cpp
   vertex_normals.cpp
   clean_mesh.cpp

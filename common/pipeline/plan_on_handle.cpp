@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "grasp/grasp_candidates.h"
+#include "mesh/hidden_faces.h"
 #include "mesh/mass_properties.h"
 
 namespace gbc {
@@ -47,25 +48,39 @@ HandlePlan plan_on_handle(const Eigen::Ref<const Eigen::MatrixXd>& vertices,
 
   GraspPlannerOptions planner = options.planner;
   planner.part = handle;
+  t = Clock::now();  // planning: candidates (with the hidden-surface test), search, quality
 
-  // Candidates: the handle's vertices with a usable outward normal.
+  // Candidates: the handle's vertices with a usable outward normal, not hidden inside another body.
   if (handle >= 0) {
     for (int v : handle_vertices) {
       if (v < 0 || v >= vertices.rows()) {
         throw std::invalid_argument("plan_on_handle: handle vertex " + std::to_string(v) + " is outside [0, " +
                                     std::to_string(vertices.rows()) + ")");
       }
+    }
+    std::vector<int> usable;
+    for (int v : handle_vertices) {
       const Eigen::Vector3d n = normals.row(v).transpose();
-      if (n.allFinite() && n.norm() > 1e-12 && vertices.row(v).allFinite()) out.candidate_vertices.push_back(v);
+      if (n.allFinite() && n.norm() > 1e-12 && vertices.row(v).allFinite()) usable.push_back(v);
+    }
+    const std::vector<bool> hidden = hidden_vertices(vertices, faces, usable);
+    for (size_t k = 0; k < usable.size(); ++k) {
+      if (hidden[k]) {
+        ++out.hidden_vertices;
+      } else {
+        out.candidate_vertices.push_back(usable[k]);
+      }
     }
     out.handle_axis.point = handle_model.translation();
     out.handle_axis.direction = handle_model.rotation().col(2);
   }
   const int c = static_cast<int>(out.candidate_vertices.size());
   report(options, "planning",
-         std::to_string(c) + " candidate(s) on the handle, " + std::to_string(planner.fingers) + " fingers" +
+         std::to_string(c) + " candidate(s) on the handle" +
+             (out.hidden_vertices > 0 ? " (" + std::to_string(out.hidden_vertices) + " hidden inside another body)"
+                                      : std::string()) +
+             ", " + std::to_string(planner.fingers) + " fingers" +
              (options.hand ? ", hand '" + options.hand->name + "'" : std::string()));
-  t = Clock::now();
   out.used_hand = options.hand.has_value();
   const int fingers = options.hand ? static_cast<int>(options.hand->fingers.size()) : planner.fingers;
   if (handle < 0) {
@@ -74,7 +89,10 @@ HandlePlan plan_on_handle(const Eigen::Ref<const Eigen::MatrixXd>& vertices,
   } else if (c < fingers) {
     out.grasp.reason = NoGraspReason::kTooFewCandidates;
     out.grasp.why = "the handle (part " + std::to_string(handle) + ") has " + std::to_string(c) +
-                    " candidate point(s), fewer than the " + std::to_string(fingers) + " fingers";
+                    " candidate point(s), fewer than the " + std::to_string(fingers) + " fingers" +
+                    (out.hidden_vertices > 0
+                         ? " (" + std::to_string(out.hidden_vertices) + " more are hidden inside another body)"
+                         : std::string());
   } else {
     Eigen::MatrixXd positions(c, 3), candidate_normals(c, 3);
     for (int i = 0; i < c; ++i) {

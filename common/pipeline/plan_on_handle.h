@@ -31,7 +31,8 @@ struct HandlePlanOptions {
 /// the handle) is a status in `grasp`, never an exception.
 struct HandlePlan {
   Eigen::Vector3d center_of_mass = Eigen::Vector3d::Zero();  ///< volume centroid of the whole mesh, m (torque reference)
-  std::vector<int> candidate_vertices;        ///< mesh vertex of each planner candidate row (the handle's vertices with a usable normal)
+  std::vector<int> candidate_vertices;        ///< mesh vertex of each planner candidate row (the handle's vertices with a usable normal, not hidden)
+  int hidden_vertices = 0;                    ///< handle vertices left out because they lie inside another closed component (hidden_faces)
   GraspPlanResult grasp;                      ///< the plan; contacts in metres, object frame, outward normals, part = handle
   std::vector<int> contact_vertices;          ///< mesh vertex of each contact (same order as grasp.contacts)
   bool used_hand = false;                     ///< true when options.hand was given
@@ -48,8 +49,9 @@ struct HandlePlan {
   bool certified() const { return grasp.status == GraspStatus::kForceClosure && grasp.has_certificate && check.valid; }
 };
 
-/// Plans on the handle: candidates are the handle part's vertices with a usable outward normal,
-/// wrenches are taken about the object's centre of mass (volume centroid of the whole mesh);
+/// Plans on the handle: candidates are the handle part's vertices with a usable outward normal
+/// that are not hidden (inside the volume of another closed component of the mesh, hidden_faces:
+/// a hammer handle's end inside the head, where no finger can go), wrenches are taken about the object's centre of mass (volume centroid of the whole mesh);
 /// plan_grasp, or plan_hand_grasp with options.hand and the handle model's axis; then
 /// verify_certificate. Deterministic under options.planner.seed.
 /// @param vertices       #V x 3, m.  @param faces #F x 3, counter-clockwise from outside (closed for

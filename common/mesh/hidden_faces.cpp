@@ -1,0 +1,301 @@
+#include "mesh/hidden_faces.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace gbc {
+
+namespace {
+
+int find_root(std::vector<int>& parent, int v) {
+  while (parent[static_cast<size_t>(v)] != v) {
+    parent[static_cast<size_t>(v)] = parent[static_cast<size_t>(parent[static_cast<size_t>(v)])];
+    v = parent[static_cast<size_t>(v)];
+  }
+  return v;
+}
+
+// Axis-aligned bounding-box tree over a subset of triangles, for ray crossings.
+class RayTree {
+ public:
+  RayTree(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const Eigen::Ref<const Eigen::MatrixXi>& faces,
+          std::vector<int> ids)
+      : vertices_(vertices), faces_(faces), order_(std::move(ids)) {
+    centroids_.resize(static_cast<Eigen::Index>(faces.rows()), 3);
+    for (int f : order_) centroids_.row(f) = centroid(f).transpose();
+    if (!order_.empty()) build(0, static_cast<int>(order_.size()));
+  }
+
+  Eigen::Vector3d centroid(int f) const {
+    return (vertices_.row(faces_(f, 0)) + vertices_.row(faces_(f, 1)) + vertices_.row(faces_(f, 2))).transpose() /
+           3.0;
+  }
+
+  // Calls hit(face) for every triangle the ray origin + t dir, t > 0, crosses.
+  template <class Hit>
+  void crossings(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, Hit&& hit) const {
+    if (nodes_.empty()) return;
+    const Eigen::Vector3d inv = dir.cwiseInverse();
+    int stack[128];  // the median split keeps the depth near log2(#F)
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+      const Node& node = nodes_[static_cast<size_t>(stack[--top])];
+      if (!box_hit(node, origin, inv)) continue;
+      if (node.left < 0) {
+        for (int k = node.first; k < node.first + node.count; ++k) {
+          const int f = order_[static_cast<size_t>(k)];
+          if (triangle_hit(f, origin, dir)) hit(f);
+        }
+        continue;
+      }
+      stack[top++] = node.left;
+      stack[top++] = node.right;
+    }
+  }
+
+ private:
+  struct Node {
+    Eigen::Vector3d lo, hi;
+    int left = -1, right = -1, first = 0, count = 0;
+  };
+
+  static bool box_hit(const Node& n, const Eigen::Vector3d& o, const Eigen::Vector3d& inv) {
+    double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a) {
+      double near = (n.lo(a) - o(a)) * inv(a), far = (n.hi(a) - o(a)) * inv(a);
+      if (near > far) std::swap(near, far);
+      t0 = std::max(t0, near);
+      t1 = std::min(t1, far);
+      if (t0 > t1) return false;
+    }
+    return true;
+  }
+
+  // Moller-Trumbore; a crossing strictly beyond the origin.
+  bool triangle_hit(int f, const Eigen::Vector3d& o, const Eigen::Vector3d& d) const {
+    const Eigen::Vector3d a = vertices_.row(faces_(f, 0)).transpose();
+    const Eigen::Vector3d e1 = vertices_.row(faces_(f, 1)).transpose() - a;
+    const Eigen::Vector3d e2 = vertices_.row(faces_(f, 2)).transpose() - a;
+    const Eigen::Vector3d p = d.cross(e2);
+    const double det = e1.dot(p);
+    const double scale = e1.norm() * e2.norm();
+    if (!(std::abs(det) > 1e-12 * scale)) return false;  // parallel to the triangle
+    const Eigen::Vector3d s = o - a;
+    const double u = s.dot(p) / det;
+    if (u < 0.0 || u > 1.0) return false;
+    const Eigen::Vector3d q = s.cross(e1);
+    const double v = d.dot(q) / det;
+    if (v < 0.0 || u + v > 1.0) return false;
+    return e2.dot(q) / det > 1e-12 * std::sqrt(scale);
+  }
+
+  int build(int first, int count) {
+    const int id = static_cast<int>(nodes_.size());
+    nodes_.emplace_back();
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    Eigen::Vector3d clo = lo, chi = hi;
+    for (int k = first; k < first + count; ++k) {
+      const int f = order_[static_cast<size_t>(k)];
+      for (int c = 0; c < 3; ++c) {
+        lo = lo.cwiseMin(vertices_.row(faces_(f, c)).transpose());
+        hi = hi.cwiseMax(vertices_.row(faces_(f, c)).transpose());
+      }
+      clo = clo.cwiseMin(centroids_.row(f).transpose());
+      chi = chi.cwiseMax(centroids_.row(f).transpose());
+    }
+    nodes_[static_cast<size_t>(id)].lo = lo;
+    nodes_[static_cast<size_t>(id)].hi = hi;
+    if (count <= 4) {
+      nodes_[static_cast<size_t>(id)].first = first;
+      nodes_[static_cast<size_t>(id)].count = count;
+      return id;
+    }
+    Eigen::Index axis = 0;
+    (chi - clo).maxCoeff(&axis);
+    const int half = count / 2;
+    std::nth_element(order_.begin() + first, order_.begin() + first + half, order_.begin() + first + count,
+                     [&](int x, int y) { return centroids_(x, axis) < centroids_(y, axis); });
+    const int left = build(first, half);
+    const int right = build(first + half, count - half);
+    nodes_[static_cast<size_t>(id)].left = left;
+    nodes_[static_cast<size_t>(id)].right = right;
+    return id;
+  }
+
+  const Eigen::Ref<const Eigen::MatrixXd> vertices_;
+  const Eigen::Ref<const Eigen::MatrixXi> faces_;
+  Eigen::MatrixXd centroids_;
+  std::vector<int> order_;
+  std::vector<Node> nodes_;
+};
+
+// The whole test; faces only when test_faces, vertices only those in query (every one when null).
+HiddenFaces run_hidden(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const Eigen::Ref<const Eigen::MatrixXi>& faces,
+                       const HiddenFacesOptions& options, bool test_faces, const std::vector<int>* query) {
+  if (options.rays < 1 || options.rays % 2 == 0) {
+    throw std::invalid_argument("hidden_faces: rays must be odd and >= 1, got " + std::to_string(options.rays));
+  }
+  if (vertices.cols() != 3 || faces.cols() != 3) {
+    throw std::invalid_argument("hidden_faces: expected #V x 3 vertices and #F x 3 faces, got " +
+                                std::to_string(vertices.rows()) + " x " + std::to_string(vertices.cols()) + " and " +
+                                std::to_string(faces.rows()) + " x " + std::to_string(faces.cols()));
+  }
+  if (faces.size() > 0 && (faces.minCoeff() < 0 || faces.maxCoeff() >= vertices.rows())) {
+    throw std::invalid_argument("hidden_faces: a face index is outside [0, " + std::to_string(vertices.rows()) + ")");
+  }
+  const int nf = static_cast<int>(faces.rows());
+  HiddenFaces out;
+  out.hidden.assign(static_cast<size_t>(nf), false);
+  out.hidden_vertex.assign(static_cast<size_t>(vertices.rows()), false);
+
+  // Vertex-connected components, numbered densely; a face belongs to its corners' component.
+  std::vector<int> parent(static_cast<size_t>(vertices.rows()));
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int f = 0; f < nf; ++f) {
+    for (int c = 1; c < 3; ++c) {
+      const int a = find_root(parent, faces(f, 0)), b = find_root(parent, faces(f, c));
+      if (a != b) parent[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
+    }
+  }
+  std::vector<int> component_of_root(parent.size(), -1);
+  std::vector<int> face_component(static_cast<size_t>(nf));
+  for (int f = 0; f < nf; ++f) {
+    const int root = find_root(parent, faces(f, 0));
+    int& id = component_of_root[static_cast<size_t>(root)];
+    if (id < 0) id = out.components++;
+    face_component[static_cast<size_t>(f)] = id;
+  }
+  if (out.components < 2) return out;
+
+  // Closed components: every edge shared by exactly two of the component's faces (sorted edge
+  // keys; a run of other length opens the component of each face in it).
+  std::vector<std::pair<std::uint64_t, int>> edges;
+  edges.reserve(3 * static_cast<size_t>(nf));
+  for (int f = 0; f < nf; ++f) {
+    for (int c = 0; c < 3; ++c) {
+      const int a = faces(f, c), b = faces(f, (c + 1) % 3);
+      edges.emplace_back((static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint32_t>(std::max(a, b)),
+                         f);
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  std::vector<char> closed(static_cast<size_t>(out.components), 1);
+  for (size_t i = 0; i < edges.size();) {
+    size_t j = i;
+    while (j < edges.size() && edges[j].first == edges[i].first) ++j;
+    if (j - i != 2) {
+      for (size_t k = i; k < j; ++k) closed[static_cast<size_t>(face_component[static_cast<size_t>(edges[k].second)])] = 0;
+    }
+    i = j;
+  }
+  out.closed_components = static_cast<int>(std::count(closed.begin(), closed.end(), 1));
+  if (out.closed_components == 0) return out;
+
+  // Bounding boxes of the closed components; the tree holds their faces.
+  const Eigen::Vector3d inf = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  std::vector<Eigen::Vector3d> lo(static_cast<size_t>(out.components), inf), hi(static_cast<size_t>(out.components), -inf);
+  std::vector<int> container_faces;
+  for (int f = 0; f < nf; ++f) {
+    const size_t c = static_cast<size_t>(face_component[static_cast<size_t>(f)]);
+    if (!closed[c]) continue;
+    container_faces.push_back(f);
+    for (int k = 0; k < 3; ++k) {
+      lo[c] = lo[c].cwiseMin(vertices.row(faces(f, k)).transpose());
+      hi[c] = hi[c].cwiseMax(vertices.row(faces(f, k)).transpose());
+    }
+  }
+  const RayTree tree(vertices, faces, std::move(container_faces));
+  // Fixed generic directions (no axis, no symmetry of a CAD model's grid).
+  const Eigen::Vector3d directions[] = {Eigen::Vector3d(0.5773, 0.5774, 0.5775).normalized(),
+                                        Eigen::Vector3d(-0.8112, 0.3821, 0.4425).normalized(),
+                                        Eigen::Vector3d(0.2231, -0.9042, 0.3643).normalized(),
+                                        Eigen::Vector3d(0.4409, 0.2873, -0.8503).normalized(),
+                                        Eigen::Vector3d(-0.3311, -0.6127, -0.7177).normalized()};
+  const int directions_count = static_cast<int>(sizeof directions / sizeof directions[0]);
+  std::vector<int> parity(static_cast<size_t>(out.components), 0);
+  std::vector<int> touched;
+  // Whether point c of component `own` lies inside another closed component (ray parity, majority).
+  auto inside_other = [&](const Eigen::Vector3d& c, int own) {
+    bool candidate = false;
+    for (int b = 0; b < out.components && !candidate; ++b) {
+      candidate = b != own && closed[static_cast<size_t>(b)] && (c.array() > lo[static_cast<size_t>(b)].array()).all() &&
+                  (c.array() < hi[static_cast<size_t>(b)].array()).all();
+    }
+    if (!candidate) return false;
+    int inside_votes = 0, outside_votes = 0;
+    const int majority = options.rays / 2 + 1;
+    for (int r = 0; r < options.rays && inside_votes < majority && outside_votes < majority; ++r) {
+      touched.clear();
+      tree.crossings(c, directions[r % directions_count], [&](int g) {
+        const int b = face_component[static_cast<size_t>(g)];
+        if (b == own) return;
+        if (parity[static_cast<size_t>(b)]++ == 0) touched.push_back(b);
+      });
+      bool inside = false;
+      for (int b : touched) {
+        inside = inside || parity[static_cast<size_t>(b)] % 2 == 1;
+        parity[static_cast<size_t>(b)] = 0;
+      }
+      ++(inside ? inside_votes : outside_votes);
+    }
+    return inside_votes >= majority;
+  };
+  for (int f = 0; f < nf && test_faces; ++f) {
+    if (!inside_other(tree.centroid(f), face_component[static_cast<size_t>(f)])) continue;
+    out.hidden[static_cast<size_t>(f)] = true;
+    ++out.hidden_count;
+    const Eigen::Vector3d a = vertices.row(faces(f, 0)).transpose();
+    const Eigen::Vector3d ab = vertices.row(faces(f, 1)).transpose() - a;
+    const Eigen::Vector3d ac = vertices.row(faces(f, 2)).transpose() - a;
+    out.hidden_area += 0.5 * ab.cross(ac).norm();
+  }
+  std::vector<int> vertex_component(static_cast<size_t>(vertices.rows()), -1);
+  for (int f = 0; f < nf; ++f) {
+    for (int k = 0; k < 3; ++k) vertex_component[static_cast<size_t>(faces(f, k))] = face_component[static_cast<size_t>(f)];
+  }
+  auto test_vertex = [&](int v) {
+    const int own = vertex_component[static_cast<size_t>(v)];
+    if (own >= 0 && !out.hidden_vertex[static_cast<size_t>(v)] && inside_other(vertices.row(v).transpose(), own)) {
+      out.hidden_vertex[static_cast<size_t>(v)] = true;
+      ++out.hidden_vertex_count;
+    }
+  };
+  if (query) {
+    for (int v : *query) test_vertex(v);
+  } else {
+    for (int v = 0; v < static_cast<int>(vertices.rows()); ++v) test_vertex(v);
+  }
+  return out;
+}
+
+}  // namespace
+
+HiddenFaces hidden_faces(const Eigen::Ref<const Eigen::MatrixXd>& vertices,
+                         const Eigen::Ref<const Eigen::MatrixXi>& faces, const HiddenFacesOptions& options) {
+  return run_hidden(vertices, faces, options, true, nullptr);
+}
+
+std::vector<bool> hidden_vertices(const Eigen::Ref<const Eigen::MatrixXd>& vertices,
+                                  const Eigen::Ref<const Eigen::MatrixXi>& faces, const std::vector<int>& query,
+                                  const HiddenFacesOptions& options) {
+  for (int v : query) {
+    if (v < 0 || v >= vertices.rows()) {
+      throw std::invalid_argument("hidden_vertices: query vertex " + std::to_string(v) + " is outside [0, " +
+                                  std::to_string(vertices.rows()) + ")");
+    }
+  }
+  const HiddenFaces h = run_hidden(vertices, faces, options, false, &query);
+  std::vector<bool> out(query.size());
+  for (size_t i = 0; i < query.size(); ++i) out[i] = h.hidden_vertex[static_cast<size_t>(query[i])];
+  return out;
+}
+
+}  // namespace gbc

@@ -1,0 +1,146 @@
+// hidden_faces: surface inside the volume of another closed component of an assembly.
+#include "mesh/hidden_faces.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "shapes/uv_sphere.h"
+
+namespace gbc {
+namespace {
+
+// Two UV spheres as one mesh (two components): the second one's vertices follow the first's.
+struct TwoSpheres {
+  Eigen::MatrixXd vertices;
+  Eigen::MatrixXi faces;
+  int first_vertices = 0;
+  int first_faces = 0;
+};
+
+TwoSpheres two_spheres(double r0, const Eigen::Vector3d& c0, double r1, const Eigen::Vector3d& c1) {
+  const TriangleMesh a = make_uv_sphere(r0, 24, 48);
+  const TriangleMesh b = make_uv_sphere(r1, 20, 40);
+  TwoSpheres t;
+  t.first_vertices = static_cast<int>(a.vertices().rows());
+  t.first_faces = static_cast<int>(a.faces().rows());
+  t.vertices.resize(a.vertices().rows() + b.vertices().rows(), 3);
+  t.vertices << a.vertices().rowwise() + c0.transpose(), b.vertices().rowwise() + c1.transpose();
+  t.faces.resize(a.faces().rows() + b.faces().rows(), 3);
+  t.faces << a.faces(), b.faces().array() + t.first_vertices;
+  return t;
+}
+
+Eigen::Vector3d centroid(const TwoSpheres& t, int f) {
+  return (t.vertices.row(t.faces(f, 0)) + t.vertices.row(t.faces(f, 1)) + t.vertices.row(t.faces(f, 2))).transpose() /
+         3.0;
+}
+
+TEST(HiddenFaces, ABallInsideABallIsHiddenAndTheOuterOneIsNot) {
+  const TwoSpheres t = two_spheres(0.05, Eigen::Vector3d::Zero(), 0.02, Eigen::Vector3d(0.01, -0.005, 0.002));
+  const HiddenFaces h = hidden_faces(t.vertices, t.faces);
+  EXPECT_EQ(h.components, 2);
+  EXPECT_EQ(h.closed_components, 2);
+  for (int f = 0; f < static_cast<int>(t.faces.rows()); ++f) {
+    EXPECT_EQ(h.hidden[static_cast<size_t>(f)], f >= t.first_faces) << "face " << f;
+  }
+  EXPECT_EQ(h.hidden_count, static_cast<int>(t.faces.rows()) - t.first_faces);
+  for (int v = 0; v < static_cast<int>(t.vertices.rows()); ++v) {
+    EXPECT_EQ(h.hidden_vertex[static_cast<size_t>(v)], v >= t.first_vertices) << "vertex " << v;
+  }
+  EXPECT_NEAR(h.hidden_area, 4.0 * 3.14159265358979 * 0.02 * 0.02, 0.02 * 4.0 * 3.14159265358979 * 0.02 * 0.02);
+}
+
+// Interpenetrating bodies: a point is hidden exactly when it is inside the other ball (away
+// from the intersection curve, where faceting decides).
+TEST(HiddenFaces, OverlappingBallsHideWhatIsInsideTheOther) {
+  const Eigen::Vector3d c0 = Eigen::Vector3d::Zero(), c1(0.06, 0.0, 0.0);
+  const double r0 = 0.05, r1 = 0.03;
+  const TwoSpheres t = two_spheres(r0, c0, r1, c1);
+  const HiddenFaces h = hidden_faces(t.vertices, t.faces);
+  int checked = 0;
+  for (int f = 0; f < static_cast<int>(t.faces.rows()); ++f) {
+    const bool first = f < t.first_faces;
+    const Eigen::Vector3d c = centroid(t, f);
+    const double depth = first ? r1 - (c - c1).norm() : r0 - (c - c0).norm();  // > 0: inside the other
+    if (std::abs(depth) < 0.002) continue;
+    ++checked;
+    EXPECT_EQ(h.hidden[static_cast<size_t>(f)], depth > 0.0) << "face " << f << " depth " << depth;
+  }
+  EXPECT_GT(checked, static_cast<int>(t.faces.rows()) * 9 / 10);
+  EXPECT_GT(h.hidden_count, 0);
+  for (int v = 0; v < static_cast<int>(t.vertices.rows()); ++v) {
+    const Eigen::Vector3d p = t.vertices.row(v).transpose();
+    const bool first = v < t.first_vertices;
+    const double depth = first ? r1 - (p - c1).norm() : r0 - (p - c0).norm();
+    if (std::abs(depth) < 0.002) continue;
+    EXPECT_EQ(h.hidden_vertex[static_cast<size_t>(v)], depth > 0.0) << "vertex " << v;
+  }
+}
+
+TEST(HiddenFaces, ApartOrAloneNothingIsHidden) {
+  const TwoSpheres apart = two_spheres(0.05, Eigen::Vector3d::Zero(), 0.02, Eigen::Vector3d(0.2, 0.0, 0.0));
+  const HiddenFaces h = hidden_faces(apart.vertices, apart.faces);
+  EXPECT_EQ(h.components, 2);
+  EXPECT_EQ(h.hidden_count, 0);
+  EXPECT_EQ(h.hidden_vertex_count, 0);
+  const TriangleMesh one = make_uv_sphere(0.05, 12, 24);
+  const HiddenFaces alone = hidden_faces(one.vertices(), one.faces());
+  EXPECT_EQ(alone.components, 1);
+  EXPECT_EQ(alone.hidden_count, 0);
+  EXPECT_EQ(alone.hidden.size(), static_cast<size_t>(one.faces().rows()));
+}
+
+// An open shell encloses no volume: what it surrounds stays visible.
+TEST(HiddenFaces, AnOpenShellHidesNothing) {
+  TwoSpheres t = two_spheres(0.05, Eigen::Vector3d::Zero(), 0.02, Eigen::Vector3d::Zero());
+  // Drop the outer sphere's first face: its component now has a boundary.
+  Eigen::MatrixXi opened(t.faces.rows() - 1, 3);
+  opened << t.faces.bottomRows(t.faces.rows() - 1);
+  const HiddenFaces h = hidden_faces(t.vertices, opened);
+  EXPECT_EQ(h.closed_components, 1);
+  EXPECT_EQ(h.hidden_count, 0);
+}
+
+// The vertex-only query answers as the full test does, for the vertices asked about.
+TEST(HiddenFaces, VertexQueryAgreesWithTheFullTest) {
+  const TwoSpheres t = two_spheres(0.05, Eigen::Vector3d::Zero(), 0.03, Eigen::Vector3d(0.06, 0.0, 0.0));
+  const HiddenFaces full = hidden_faces(t.vertices, t.faces);
+  std::vector<int> query;
+  for (int v = 0; v < static_cast<int>(t.vertices.rows()); v += 3) query.push_back(v);
+  const std::vector<bool> some = hidden_vertices(t.vertices, t.faces, query);
+  ASSERT_EQ(some.size(), query.size());
+  int hidden = 0;
+  for (size_t i = 0; i < query.size(); ++i) {
+    EXPECT_EQ(some[i], full.hidden_vertex[static_cast<size_t>(query[i])]) << "vertex " << query[i];
+    hidden += some[i] ? 1 : 0;
+  }
+  EXPECT_GT(hidden, 0);
+  try {
+    hidden_vertices(t.vertices, t.faces, {static_cast<int>(t.vertices.rows())});
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(std::to_string(t.vertices.rows())), std::string::npos) << e.what();
+  }
+}
+
+TEST(HiddenFaces, BadInputThrowsWithTheValue) {
+  const TriangleMesh s = make_uv_sphere(0.05, 6, 12);
+  HiddenFacesOptions even;
+  even.rays = 2;
+  try {
+    hidden_faces(s.vertices(), s.faces(), even);
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("got 2"), std::string::npos) << e.what();
+  }
+  Eigen::MatrixXi bad = s.faces();
+  bad(0, 1) = 100000;
+  EXPECT_THROW(hidden_faces(s.vertices(), bad), std::invalid_argument);
+  EXPECT_THROW(hidden_faces(s.vertices().leftCols(2), s.faces()), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gbc
