@@ -2,6 +2,7 @@
 target_sources(gbc_common PRIVATE
   triangle_mesh.cpp
   mass_properties.cpp
+  triangle_box_tree.cpp
   hidden_faces.cpp
   mesh_topology.cpp
   vertex_normals.cpp

@@ -3,12 +3,15 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <string>
 #include <utility>
+
+#include "mesh/triangle_box_tree.h"
 
 namespace gbc {
 
@@ -22,16 +25,12 @@ int find_root(std::vector<int>& parent, int v) {
   return v;
 }
 
-// Axis-aligned bounding-box tree over a subset of triangles, for ray crossings.
+// Ray crossings against a TriangleBoxTree of some of the mesh's triangles.
 class RayTree {
  public:
   RayTree(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const Eigen::Ref<const Eigen::MatrixXi>& faces,
           std::vector<int> ids)
-      : vertices_(vertices), faces_(faces), order_(std::move(ids)) {
-    centroids_.resize(static_cast<Eigen::Index>(faces.rows()), 3);
-    for (int f : order_) centroids_.row(f) = centroid(f).transpose();
-    if (!order_.empty()) build(0, static_cast<int>(order_.size()));
-  }
+      : vertices_(vertices), faces_(faces), tree_(vertices, faces, std::move(ids)) {}
 
   Eigen::Vector3d centroid(int f) const {
     return (vertices_.row(faces_(f, 0)) + vertices_.row(faces_(f, 1)) + vertices_.row(faces_(f, 2))).transpose() /
@@ -41,17 +40,18 @@ class RayTree {
   // Calls hit(face) for every triangle the ray origin + t dir, t > 0, crosses.
   template <class Hit>
   void crossings(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, Hit&& hit) const {
-    if (nodes_.empty()) return;
+    const std::vector<TriangleBoxTree::Node>& nodes = tree_.nodes();
+    if (nodes.empty()) return;
     const Eigen::Vector3d inv = dir.cwiseInverse();
     int stack[128];  // the median split keeps the depth near log2(#F)
     int top = 0;
     stack[top++] = 0;
     while (top > 0) {
-      const Node& node = nodes_[static_cast<size_t>(stack[--top])];
+      const TriangleBoxTree::Node& node = nodes[static_cast<size_t>(stack[--top])];
       if (!box_hit(node, origin, inv)) continue;
       if (node.left < 0) {
         for (int k = node.first; k < node.first + node.count; ++k) {
-          const int f = order_[static_cast<size_t>(k)];
+          const int f = tree_.face(k);
           if (triangle_hit(f, origin, dir)) hit(f);
         }
         continue;
@@ -62,12 +62,7 @@ class RayTree {
   }
 
  private:
-  struct Node {
-    Eigen::Vector3d lo, hi;
-    int left = -1, right = -1, first = 0, count = 0;
-  };
-
-  static bool box_hit(const Node& n, const Eigen::Vector3d& o, const Eigen::Vector3d& inv) {
+  static bool box_hit(const TriangleBoxTree::Node& n, const Eigen::Vector3d& o, const Eigen::Vector3d& inv) {
     double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
     for (int a = 0; a < 3; ++a) {
       double near = (n.lo(a) - o(a)) * inv(a), far = (n.hi(a) - o(a)) * inv(a);
@@ -97,44 +92,9 @@ class RayTree {
     return e2.dot(q) / det > 1e-12 * std::sqrt(scale);
   }
 
-  int build(int first, int count) {
-    const int id = static_cast<int>(nodes_.size());
-    nodes_.emplace_back();
-    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-    Eigen::Vector3d clo = lo, chi = hi;
-    for (int k = first; k < first + count; ++k) {
-      const int f = order_[static_cast<size_t>(k)];
-      for (int c = 0; c < 3; ++c) {
-        lo = lo.cwiseMin(vertices_.row(faces_(f, c)).transpose());
-        hi = hi.cwiseMax(vertices_.row(faces_(f, c)).transpose());
-      }
-      clo = clo.cwiseMin(centroids_.row(f).transpose());
-      chi = chi.cwiseMax(centroids_.row(f).transpose());
-    }
-    nodes_[static_cast<size_t>(id)].lo = lo;
-    nodes_[static_cast<size_t>(id)].hi = hi;
-    if (count <= 4) {
-      nodes_[static_cast<size_t>(id)].first = first;
-      nodes_[static_cast<size_t>(id)].count = count;
-      return id;
-    }
-    Eigen::Index axis = 0;
-    (chi - clo).maxCoeff(&axis);
-    const int half = count / 2;
-    std::nth_element(order_.begin() + first, order_.begin() + first + half, order_.begin() + first + count,
-                     [&](int x, int y) { return centroids_(x, axis) < centroids_(y, axis); });
-    const int left = build(first, half);
-    const int right = build(first + half, count - half);
-    nodes_[static_cast<size_t>(id)].left = left;
-    nodes_[static_cast<size_t>(id)].right = right;
-    return id;
-  }
-
   const Eigen::Ref<const Eigen::MatrixXd> vertices_;
   const Eigen::Ref<const Eigen::MatrixXi> faces_;
-  Eigen::MatrixXd centroids_;
-  std::vector<int> order_;
-  std::vector<Node> nodes_;
+  TriangleBoxTree tree_;
 };
 
 // The whole test; faces only when test_faces, vertices only those in query (every one when null).

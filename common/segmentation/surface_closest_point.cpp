@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -31,9 +32,11 @@ Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen:
   return a + ab * (vb / sum) + ac * (vc / sum);
 }
 
-SurfaceClosestPoint::SurfaceClosestPoint(const Eigen::Ref<const Eigen::MatrixXd>& vertices,
-                                         const Eigen::Ref<const Eigen::MatrixXi>& faces)
-    : vertices_(vertices), faces_(faces) {
+namespace {
+
+// Validates before the tree is built (the initialiser list needs the faces in range).
+const Eigen::Ref<const Eigen::MatrixXi>& checked_faces(const Eigen::Ref<const Eigen::MatrixXd>& vertices,
+                                                       const Eigen::Ref<const Eigen::MatrixXi>& faces) {
   if (vertices.cols() != 3 || faces.cols() != 3 || faces.rows() == 0) {
     throw std::invalid_argument("SurfaceClosestPoint: expected #V x 3 vertices and #F x 3 faces "
                                 "with #F >= 1; got " + std::to_string(vertices.rows()) + " x " +
@@ -44,59 +47,26 @@ SurfaceClosestPoint::SurfaceClosestPoint(const Eigen::Ref<const Eigen::MatrixXd>
     throw std::invalid_argument("SurfaceClosestPoint: face index out of [0, " +
                                 std::to_string(vertices.rows()) + ")");
   }
-  const int nf = static_cast<int>(faces.rows());
-  centroids_.resize(nf, 3);
-  for (int f = 0; f < nf; ++f) {
-    centroids_.row(f) =
-        (vertices_.row(faces_(f, 0)) + vertices_.row(faces_(f, 1)) + vertices_.row(faces_(f, 2))) / 3.0;
-  }
-  order_.resize(static_cast<size_t>(nf));
-  for (int f = 0; f < nf; ++f) order_[static_cast<size_t>(f)] = f;
-  nodes_.reserve(static_cast<size_t>(2 * nf / 4 + 2));
-  build(0, nf);
+  return faces;
 }
 
-int SurfaceClosestPoint::build(int first, int count) {
-  const int id = static_cast<int>(nodes_.size());
-  nodes_.emplace_back();
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector3d hi = -lo;
-  for (int k = first; k < first + count; ++k) {
-    const int f = order_[static_cast<size_t>(k)];
-    for (int c = 0; c < 3; ++c) {
-      lo = lo.cwiseMin(vertices_.row(faces_(f, c)).transpose());
-      hi = hi.cwiseMax(vertices_.row(faces_(f, c)).transpose());
-    }
-  }
-  nodes_[static_cast<size_t>(id)].lo = lo;
-  nodes_[static_cast<size_t>(id)].hi = hi;
-  if (count <= 4) {
-    nodes_[static_cast<size_t>(id)].first = first;
-    nodes_[static_cast<size_t>(id)].count = count;
-    return id;
-  }
-  // Split at the median centroid along the longest axis of the centroids' box.
-  Eigen::Vector3d clo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector3d chi = -clo;
-  for (int k = first; k < first + count; ++k) {
-    clo = clo.cwiseMin(centroids_.row(order_[static_cast<size_t>(k)]).transpose());
-    chi = chi.cwiseMax(centroids_.row(order_[static_cast<size_t>(k)]).transpose());
-  }
-  Eigen::Index axis = 0;
-  (chi - clo).maxCoeff(&axis);
-  const int half = count / 2;
-  std::nth_element(order_.begin() + first, order_.begin() + first + half,
-                   order_.begin() + first + count, [&](int x, int y) {
-                     return centroids_(x, axis) < centroids_(y, axis);
-                   });
-  const int left = build(first, half);
-  const int right = build(first + half, count - half);
-  nodes_[static_cast<size_t>(id)].left = left;
-  nodes_[static_cast<size_t>(id)].right = right;
-  return id;
+std::vector<int> all_faces(Eigen::Index count) {
+  std::vector<int> ids(static_cast<size_t>(count));
+  std::iota(ids.begin(), ids.end(), 0);
+  return ids;
 }
+
+}  // namespace
+
+SurfaceClosestPoint::SurfaceClosestPoint(const Eigen::Ref<const Eigen::MatrixXd>& vertices,
+                                         const Eigen::Ref<const Eigen::MatrixXi>& faces)
+    : vertices_(vertices),
+      faces_(checked_faces(vertices, faces)),
+      tree_(vertices_, faces_, all_faces(faces.rows())) {}
 
 SurfaceClosestPoint::Hit SurfaceClosestPoint::closest(const Eigen::Vector3d& q) const {
+  using Node = TriangleBoxTree::Node;
+  const std::vector<Node>& nodes = tree_.nodes();
   auto box_distance = [&](const Node& node) {
     const Eigen::Vector3d d = (node.lo - q).cwiseMax(q - node.hi).cwiseMax(0.0);
     return d.squaredNorm();
@@ -107,11 +77,11 @@ SurfaceClosestPoint::Hit SurfaceClosestPoint::closest(const Eigen::Vector3d& q) 
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
-    const Node& node = nodes_[static_cast<size_t>(stack[--top])];
+    const Node& node = nodes[static_cast<size_t>(stack[--top])];
     if (box_distance(node) >= best.squared_distance) continue;
     if (node.left < 0) {
       for (int k = node.first; k < node.first + node.count; ++k) {
-        const int f = order_[static_cast<size_t>(k)];
+        const int f = tree_.face(k);
         const Eigen::Vector3d p = closest_point_on_triangle(
             q, vertices_.row(faces_(f, 0)).transpose(), vertices_.row(faces_(f, 1)).transpose(),
             vertices_.row(faces_(f, 2)).transpose());
@@ -125,8 +95,8 @@ SurfaceClosestPoint::Hit SurfaceClosestPoint::closest(const Eigen::Vector3d& q) 
       continue;
     }
     // Nearer child last so it is popped first.
-    const Node& l = nodes_[static_cast<size_t>(node.left)];
-    const Node& r = nodes_[static_cast<size_t>(node.right)];
+    const Node& l = nodes[static_cast<size_t>(node.left)];
+    const Node& r = nodes[static_cast<size_t>(node.right)];
     if (box_distance(l) < box_distance(r)) {
       stack[top++] = node.right;
       stack[top++] = node.left;

@@ -3,6 +3,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "mesh/triangle_box_tree.h"
+
 namespace gbc {
 
 /// The nearest point of a triangle mesh's surface (not its nearest vertex: CAD meshes have long
@@ -26,17 +28,9 @@ class SurfaceClosestPoint {
   Hit closest(const Eigen::Vector3d& query) const;
 
  private:
-  struct Node {
-    Eigen::Vector3d lo, hi;
-    int left = -1, right = -1;  // children, or -1 for a leaf
-    int first = 0, count = 0;   // leaf: order_[first, first + count)
-  };
-  int build(int first, int count);
   Eigen::MatrixXd vertices_;
   Eigen::MatrixXi faces_;
-  Eigen::MatrixXd centroids_;
-  std::vector<int> order_;
-  std::vector<Node> nodes_;
+  TriangleBoxTree tree_;
 };
 
 /// Closest point of triangle (a, b, c) to p (Ericson, Real-Time Collision Detection, 5.1.5).

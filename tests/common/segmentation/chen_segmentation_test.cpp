@@ -203,6 +203,7 @@ TEST(ChenSegmentation, ConvexSphereIsOnePart) {
   const MeshSegmentation s = segment_chen(sphere.vertices(), sphere.faces());
   EXPECT_EQ(s.num_parts(), 1);
   EXPECT_EQ(s.diagnostics.boundary_vertices, 0);
+  EXPECT_EQ(s.diagnostics.patch_narrowed, 0);  // no band to leak: one part is the answer, not narrowed
   EXPECT_TRUE(s.adjacency.empty());
 }
 
@@ -227,14 +228,6 @@ TEST(ChenSegmentation, ALeakingBandIsNarrowedUntilThePartSeparates) {
     ASSERT_GE(after.num_parts(), 2) << name;
     EXPECT_GE(rand_index(after.vertex_labels, o.vertex_labels), 0.9) << name;
   }
-}
-
-// A smooth one-part object has no band to leak: it is not narrowed (nor cut).
-TEST(ChenSegmentation, OnePartWithoutABandIsNotNarrowed) {
-  const TriangleMesh sphere = make_uv_sphere(0.05, 20, 40);
-  const MeshSegmentation s = segment_chen(sphere.vertices(), sphere.faces());
-  EXPECT_EQ(s.num_parts(), 1);
-  EXPECT_EQ(s.diagnostics.patch_narrowed, 0);
 }
 
 TEST(ChenSegmentation, OpenMeshGivesOnePartForAnOpenCap) {
