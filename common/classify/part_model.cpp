@@ -7,6 +7,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "superquadric/superquadric_shape.h"
 
@@ -130,8 +131,11 @@ CutEnds find_cut_ends(const Superquadric& superquadric, const Eigen::Ref<const E
 namespace {
 
 // The same rigid superquadric with its canonical axis `axis` (0 or 1) as z: a proper rotation
-// of the local frame (x, y, z) -> (y, z, x) or (z, x, y) with the sizes following. Exact for
-// e1 = e2; a rigid fit's exponents are both round or both square (classify_shape).
+// of the local frame (x, y, z) -> (y, z, x) or (z, x, y) with the sizes following, and e1, e2
+// exchanged. Exact for e1 = e2. Otherwise the part is long along `axis` (that is why it is
+// turned: cut at both of its ends), and across it the section is the old e1's (the other
+// in-plane axis meets old z through e1) while its ends are the old e2's: a stem fitted along x
+// as e1 = 1, e2 = 0.1 (round across, flat ends) is e1 = 0.1, e2 = 1 along z, not a square bar.
 Superquadric with_axis_as_z(const Superquadric& sq, int axis) {
   SuperquadricParameters p = sq.parameters();
   const Eigen::Matrix3d r = p.rotation;
@@ -141,6 +145,7 @@ Superquadric with_axis_as_z(const Superquadric& sq, int axis) {
   p.rotation.col(1) = r.col(v);
   p.rotation.col(2) = r.col(axis);
   p.size = Eigen::Vector3d(s(u), s(v), s(axis));
+  std::swap(p.e1, p.e2);
   return Superquadric(p);
 }
 

@@ -201,9 +201,10 @@ TEST(HandleClassifier, CommittedModelFindsHeldOutHandlesThroughThePipeline) {
   }
 }
 
-// Not yet through the pipeline (committed model): champagne flute 18 / 20, knife with bolster
+// Not yet through the pipeline (committed model): champagne flute 19 / 20, knife with bolster
 // 19, claw hammer 18. Segmentation alone loses flute 12 (its stem merged); the network picks a
-// flute's bowl (3), a knife's bolster (20), a claw hammer's head (13) and a claw (20). Before the
+// knife's bolster (20), a claw hammer's head (13) and a claw (20). Before a stem fitted across
+// kept its round section when turned (part_model.cpp): flute 18 (its bowl won in 3); before the
 // radius patch narrowed a leaking band (chen_segmentation.h): mug 19 and knife 18 (segmentation
 // lost mug 9 and knife 7); before rigid parts kept their odd size on z and parts cut at both
 // ends were coded flat (part_code.h, part_model.h): wine glass 13, flute 8, mug 19, knife 17,

@@ -3,11 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "classify/part_code.h"
 #include "classify/training_archetypes.h"
 #include "held_out_mesh.h"
+#include "segmentation/chen_segmentation.h"
 #include "shapes/synthetic_object.h"
 #include "superquadric/superquadric_sampling.h"
 
@@ -156,6 +158,29 @@ TEST(PartModel, AStemCutAtBothEndsIsCodedFlatAlongItsLength) {
   const std::vector<PartModel> f =
       model_mesh_parts(o.mesh.vertices(), o.mesh.faces(), o.vertex_labels, o.face_labels, 3, as_fitted);
   EXPECT_EQ(f[1].coded.e1(), f[1].fit.superquadric.e1());
+}
+
+// Held-out champagne flute 3 as the pipeline segments it: the fitter lays the stem's length on
+// its x axis (e1 1, e2 0.1: round across, flat ends); turned to z for its cut ends, the stem keeps
+// its round section (e1 and e2 exchange) instead of becoming a square bar.
+TEST(PartModel, AStemFittedAcrossKeepsItsRoundSectionWhenTurned) {
+  const LabelledObjectSpec spec = make_held_out_object("champagne_flute", 3, 2024);
+  const SyntheticObject o = gbc_test::mesh_as_trained(spec);
+  const MeshSegmentation seg = segment_chen(o.mesh.vertices(), o.mesh.faces());
+  ASSERT_EQ(seg.num_parts(), 3);
+  const std::vector<int> label = gbc_test::majority_labels(seg.vertex_labels, o.vertex_labels, 3);
+  const int stem = static_cast<int>(std::find(label.begin(), label.end(), 1) - label.begin());
+  ASSERT_LT(stem, 3) << "no segmented part is mostly the stem";
+  const std::vector<PartModel> m =
+      model_mesh_parts(o.mesh.vertices(), o.mesh.faces(), seg.vertex_labels, seg.face_labels, 3);
+  const Superquadric& fit = m[static_cast<size_t>(stem)].fit.superquadric;
+  const Superquadric& coded = m[static_cast<size_t>(stem)].coded;
+  // The case this test is about: the fit's longest axis is not z.
+  ASSERT_LT(fit.size().z(), fit.size().head<2>().maxCoeff()) << "the fitter now lays the stem along z";
+  EXPECT_EQ(coded.e1(), 0.1);
+  EXPECT_GT(std::min(coded.e2(), 2.0 - coded.e2()), 0.6) << "the stem's section is not round: e2 " << coded.e2();
+  EXPECT_NEAR(coded.size().x(), spec.parts[1].size().x(), 0.25 * spec.parts[1].size().x());
+  EXPECT_NEAR(coded.size().z(), spec.parts[1].size().z(), 0.15 * spec.parts[1].size().z());
 }
 
 TEST(PartModel, ModelsEveryPartOfALabelledMesh) {
