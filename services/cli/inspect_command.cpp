@@ -5,6 +5,7 @@
 
 #include "command_line.h"
 #include "exit_status.h"
+#include "mesh/hidden_faces.h"
 #include "mesh/load_mesh.h"
 #include "subcommands.h"
 
@@ -50,6 +51,14 @@ void print_text_report(const LoadedMesh& loaded, std::ostream& out) {
     out << "  axis " << i << "       " << vector_text(r.principal_axes.col(i)) << ", extent "
         << r.principal_extents(i) << " m\n";
   }
+  if (r.components > 1) {
+    // CAD assemblies export their bodies interpenetrating: what lies inside another body is
+    // surface no finger reaches (the planner leaves those points out).
+    const HiddenFaces h = hidden_faces(loaded.mesh.vertices(), loaded.mesh.faces());
+    out << "  bodies       " << h.closed_components << " of " << h.components << " component(s) closed; "
+        << h.hidden_count << " faces (" << h.hidden_area << " m^2) and " << h.hidden_vertex_count
+        << " vertices inside another closed body\n";
+  }
 }
 
 }  // namespace
@@ -60,7 +69,8 @@ int run_inspect(const std::vector<std::string>& args) {
                   "vertices, drops degenerate and duplicate faces, orients faces outward) and "
                   "prints what the intake found: counts before and after cleaning, components, "
                   "boundary and non-manifold edges, bounding box, area, volume, centroid and "
-                  "principal axes, in metres.\n\n" +
+                  "principal axes, in metres; on several bodies, the faces and vertices inside another "
+                  "closed body (text report).\n\n" +
                       intake_status_table());
   cmd.add_positional("FILE", "the mesh file");
   cmd.set_positional_count(1, 1);

@@ -107,6 +107,42 @@ TEST_F(GbcCli, GeneratedMugInspectsAsOneWatertightSolid) {
   EXPECT_EQ(report["centroid"].size(), 3u);
 }
 
+// An assembly of two interpenetrating cubes (two closed bodies): inspect says how much of the
+// surface lies inside the other body; a single body says nothing of the kind.
+TEST_F(GbcCli, InspectCountsSurfaceInsideAnotherBody) {
+  const std::string cubes = (dir_ / "cubes.obj").string();
+  {
+    std::ofstream obj(cubes);
+    const char* faces = "1 3 2\n1 4 3\n5 6 7\n5 7 8\n1 2 6\n1 6 5\n2 3 7\n2 7 6\n3 4 8\n3 8 7\n4 1 5\n4 5 8\n";
+    for (const double o : {0.0, 0.5}) {
+      for (const char* corner : {"0 0 0", "1 0 0", "1 1 0", "0 1 0", "0 0 1", "1 0 1", "1 1 1", "0 1 1"}) {
+        std::istringstream c(corner);
+        double x, y, z;
+        c >> x >> y >> z;
+        obj << "v " << x + o << " " << y + o * 0.9 << " " << z + o * 0.8 << "\n";
+      }
+    }
+    for (const int base : {0, 8}) {
+      std::istringstream again(faces);
+      int a, b, c;
+      while (again >> a >> b >> c) obj << "f " << a + base << " " << b + base << " " << c + base << "\n";
+    }
+  }
+  const CommandOutput inspected = gbc("inspect '" + cubes + "' --units m");
+  ASSERT_EQ(inspected.status, 0) << inspected.err;
+  EXPECT_NE(inspected.out.find("2 component(s)"), std::string::npos) << inspected.out;
+  EXPECT_NE(inspected.out.find("bodies       2 of 2 component(s) closed; "), std::string::npos) << inspected.out;
+  // Each cube has one corner inside the other and parts of three faces.
+  EXPECT_NE(inspected.out.find("and 2 vertices inside another closed body"), std::string::npos) << inspected.out;
+  EXPECT_EQ(inspected.out.find("; 0 faces"), std::string::npos) << inspected.out;
+
+  const std::string mug = (dir_ / "mug.ply").string();
+  ASSERT_EQ(gbc("generate mug --out '" + mug + "'").status, 0);
+  const CommandOutput one = gbc("inspect '" + mug + "' --units m");
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_EQ(one.out.find("inside another closed body"), std::string::npos) << one.out;
+}
+
 TEST_F(GbcCli, MillimetreOutputIsReadBackInMetres) {
   const std::string metres = (dir_ / "m.ply").string(), millimetres = (dir_ / "mm.ply").string();
   ASSERT_EQ(gbc("generate bottle --out '" + metres + "'").status, 0);
