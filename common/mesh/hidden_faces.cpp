@@ -4,26 +4,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <limits>
-#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
+#include "mesh/mesh_topology.h"
 #include "mesh/triangle_box_tree.h"
 
 namespace gbc {
 
 namespace {
-
-int find_root(std::vector<int>& parent, int v) {
-  while (parent[static_cast<size_t>(v)] != v) {
-    parent[static_cast<size_t>(v)] = parent[static_cast<size_t>(parent[static_cast<size_t>(v)])];
-    v = parent[static_cast<size_t>(v)];
-  }
-  return v;
-}
 
 // Ray crossings against a TriangleBoxTree of some of the mesh's triangles.
 class RayTree {
@@ -116,47 +107,13 @@ HiddenFaces run_hidden(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const 
   out.hidden.assign(static_cast<size_t>(nf), false);
   out.hidden_vertex.assign(static_cast<size_t>(vertices.rows()), false);
 
-  // Vertex-connected components, numbered densely; a face belongs to its corners' component.
-  std::vector<int> parent(static_cast<size_t>(vertices.rows()));
-  std::iota(parent.begin(), parent.end(), 0);
-  for (int f = 0; f < nf; ++f) {
-    for (int c = 1; c < 3; ++c) {
-      const int a = find_root(parent, faces(f, 0)), b = find_root(parent, faces(f, c));
-      if (a != b) parent[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
-    }
-  }
-  std::vector<int> component_of_root(parent.size(), -1);
-  std::vector<int> face_component(static_cast<size_t>(nf));
-  for (int f = 0; f < nf; ++f) {
-    const int root = find_root(parent, faces(f, 0));
-    int& id = component_of_root[static_cast<size_t>(root)];
-    if (id < 0) id = out.components++;
-    face_component[static_cast<size_t>(f)] = id;
-  }
+  // Components and which of them enclose a volume.
+  const MeshTopology topology = analyze_topology(faces, static_cast<int>(vertices.rows()));
+  out.components = topology.components;
   if (out.components < 2) return out;
-
-  // Closed components: every edge shared by exactly two of the component's faces (sorted edge
-  // keys; a run of other length opens the component of each face in it).
-  std::vector<std::pair<std::uint64_t, int>> edges;
-  edges.reserve(3 * static_cast<size_t>(nf));
-  for (int f = 0; f < nf; ++f) {
-    for (int c = 0; c < 3; ++c) {
-      const int a = faces(f, c), b = faces(f, (c + 1) % 3);
-      edges.emplace_back((static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint32_t>(std::max(a, b)),
-                         f);
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-  std::vector<char> closed(static_cast<size_t>(out.components), 1);
-  for (size_t i = 0; i < edges.size();) {
-    size_t j = i;
-    while (j < edges.size() && edges[j].first == edges[i].first) ++j;
-    if (j - i != 2) {
-      for (size_t k = i; k < j; ++k) closed[static_cast<size_t>(face_component[static_cast<size_t>(edges[k].second)])] = 0;
-    }
-    i = j;
-  }
-  out.closed_components = static_cast<int>(std::count(closed.begin(), closed.end(), 1));
+  const Eigen::VectorXi& face_component = topology.face_component;
+  const std::vector<bool>& closed = topology.component_closed;
+  out.closed_components = static_cast<int>(std::count(closed.begin(), closed.end(), true));
   if (out.closed_components == 0) return out;
 
   // Bounding boxes of the closed components; the tree holds their faces.
@@ -164,7 +121,7 @@ HiddenFaces run_hidden(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const 
   std::vector<Eigen::Vector3d> lo(static_cast<size_t>(out.components), inf), hi(static_cast<size_t>(out.components), -inf);
   std::vector<int> container_faces;
   for (int f = 0; f < nf; ++f) {
-    const size_t c = static_cast<size_t>(face_component[static_cast<size_t>(f)]);
+    const size_t c = static_cast<size_t>(face_component(f));
     if (!closed[c]) continue;
     container_faces.push_back(f);
     for (int k = 0; k < 3; ++k) {
@@ -195,7 +152,7 @@ HiddenFaces run_hidden(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const 
     for (int r = 0; r < options.rays && inside_votes < majority && outside_votes < majority; ++r) {
       touched.clear();
       tree.crossings(c, directions[r % directions_count], [&](int g) {
-        const int b = face_component[static_cast<size_t>(g)];
+        const int b = face_component(g);
         if (b == own) return;
         if (parity[static_cast<size_t>(b)]++ == 0) touched.push_back(b);
       });
@@ -209,7 +166,7 @@ HiddenFaces run_hidden(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const 
     return inside_votes >= majority;
   };
   for (int f = 0; f < nf && test_faces; ++f) {
-    if (!inside_other(tree.centroid(f), face_component[static_cast<size_t>(f)])) continue;
+    if (!inside_other(tree.centroid(f), face_component(f))) continue;
     out.hidden[static_cast<size_t>(f)] = true;
     ++out.hidden_count;
     const Eigen::Vector3d a = vertices.row(faces(f, 0)).transpose();
@@ -219,7 +176,7 @@ HiddenFaces run_hidden(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const 
   }
   std::vector<int> vertex_component(static_cast<size_t>(vertices.rows()), -1);
   for (int f = 0; f < nf; ++f) {
-    for (int k = 0; k < 3; ++k) vertex_component[static_cast<size_t>(faces(f, k))] = face_component[static_cast<size_t>(f)];
+    for (int k = 0; k < 3; ++k) vertex_component[static_cast<size_t>(faces(f, k))] = face_component(f);
   }
   auto test_vertex = [&](int v) {
     const int own = vertex_component[static_cast<size_t>(v)];

@@ -82,6 +82,7 @@ MeshTopology analyze_topology(const Eigen::Ref<const Eigen::MatrixXi>& faces, in
     }
   }
   std::sort(half.begin(), half.end());
+  t.component_closed.assign(static_cast<size_t>(t.components), true);
   for (size_t i = 0; i < half.size();) {
     size_t j = i;
     int forward = 0;
@@ -91,6 +92,9 @@ MeshTopology analyze_topology(const Eigen::Ref<const Eigen::MatrixXi>& faces, in
     }
     const int uses = static_cast<int>(j - i);
     ++t.edges;
+    if (uses != 2) {  // the edge's first vertex is in its faces' component
+      t.component_closed[static_cast<size_t>(label[find_root(parent, static_cast<int>(half[i] >> 32))])] = false;
+    }
     if (uses == 1) {
       ++t.boundary_edges;
     } else if (uses == 2) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 namespace gbc {
 
@@ -21,6 +22,7 @@ struct MeshTopology {
   bool consistently_oriented = false;  ///< no inconsistently oriented edge
   bool watertight = false;      ///< closed and consistently oriented: encloses a well-defined volume
   Eigen::VectorXi face_component;  ///< #F component id per face, in [0, components)
+  std::vector<bool> component_closed;  ///< per component: none of its edges is a boundary or non-manifold edge (it encloses a volume)
 };
 
 /// Edge-face incidence, connected components and closedness of a triangle mesh.

@@ -52,14 +52,12 @@ HandlePlan plan_on_handle(const Eigen::Ref<const Eigen::MatrixXd>& vertices,
 
   // Candidates: the handle's vertices with a usable outward normal, not hidden inside another body.
   if (handle >= 0) {
+    std::vector<int> usable;
     for (int v : handle_vertices) {
       if (v < 0 || v >= vertices.rows()) {
         throw std::invalid_argument("plan_on_handle: handle vertex " + std::to_string(v) + " is outside [0, " +
                                     std::to_string(vertices.rows()) + ")");
       }
-    }
-    std::vector<int> usable;
-    for (int v : handle_vertices) {
       const Eigen::Vector3d n = normals.row(v).transpose();
       if (n.allFinite() && n.norm() > 1e-12 && vertices.row(v).allFinite()) usable.push_back(v);
     }

@@ -220,22 +220,21 @@ class ChenRun {
   }
 
   // Geodesic radius patch: a fixed fraction of the object's own size, sqrt(area) of the
-  // vertex's component, whatever its tessellation; on the smoothed mesh when noisy.
+  // vertex's component, whatever its tessellation; on the smoothed mesh when noisy (smoothed
+  // once: a narrowed patch reuses it).
   void patch_path(bool noisy, double radius_fraction) {
     const ChenSegmentationOptions& o = options_;
     d_.rings = 0;
     d_.noisy = noisy;
-    Eigen::MatrixXd smoothed;
-    FaceGeometry smoothed_geometry;
-    if (noisy) {
+    if (noisy && smoothed_.rows() == 0) {
       TaubinSmoothingOptions denoise;
       denoise.iterations = o.denoise_iterations;
-      smoothed = taubin_smooth(vertices_, adjacency_, denoise);
-      smoothed_geometry = compute_face_geometry(smoothed, faces_);
+      smoothed_ = taubin_smooth(vertices_, adjacency_, denoise);
+      smoothed_geometry_ = compute_face_geometry(smoothed_, faces_);
       d_.denoise_iterations = o.denoise_iterations;
     }
-    const Eigen::Ref<const Eigen::MatrixXd> points = noisy ? Eigen::Ref<const Eigen::MatrixXd>(smoothed) : vertices_;
-    const FaceGeometry& geometry = noisy ? smoothed_geometry : geometry_;
+    const Eigen::Ref<const Eigen::MatrixXd> points = noisy ? Eigen::Ref<const Eigen::MatrixXd>(smoothed_) : vertices_;
+    const FaceGeometry& geometry = noisy ? smoothed_geometry_ : geometry_;
     const Eigen::VectorXd cells = noisy ? segmentation_detail::vertex_cell_areas(adjacency_, geometry) : cell_area_;
     std::vector<double> component_area(static_cast<std::size_t>(d_.components), 0.0);
     for (int v = 0; v < n_; ++v) component_area[static_cast<std::size_t>(component_[static_cast<std::size_t>(v)])] += cells(v);
@@ -276,6 +275,8 @@ class ChenRun {
   const double total_area_;
   std::vector<int> component_;
   std::vector<unsigned char> is_boundary_;
+  Eigen::MatrixXd smoothed_;        // noisy radius patch: the Taubin-smoothed vertices (empty until needed)
+  FaceGeometry smoothed_geometry_;  // and their face geometry
   SegmentationDiagnostics d_;
 };
 

@@ -73,6 +73,11 @@ TEST(MeshTopology, CountsComponentsAndIgnoresUnusedVertices) {
   EXPECT_NE(t.face_component(0), t.face_component(12));
   EXPECT_NE(t.face_component(12), t.face_component(24));
   EXPECT_EQ(t.face_component.maxCoeff(), 2);
+  // The two cubes are closed, the lone triangle is not.
+  ASSERT_EQ(t.component_closed.size(), 3u);
+  EXPECT_TRUE(t.component_closed[static_cast<size_t>(t.face_component(0))]);
+  EXPECT_TRUE(t.component_closed[static_cast<size_t>(t.face_component(12))]);
+  EXPECT_FALSE(t.component_closed[static_cast<size_t>(t.face_component(24))]);
 }
 
 TEST(MeshTopology, VertexSharingTrianglesFormOneComponent) {
