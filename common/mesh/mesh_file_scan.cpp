@@ -336,6 +336,12 @@ struct PlyElement {
   std::vector<PlyProperty> props;
 };
 
+// What separates ascii PLY values as assimp 5.2's PLY parser reads them: spaces and tabs within a
+// line, CR / LF between lines. Another control character (a vertical tab, a form feed, which
+// assimp takes for part of a token or for a line end) is read as part of a value here, so the
+// file is refused instead of read differently (fuzz_mesh_ply: "\v\v3 0 3 2" aborted assimp).
+bool is_ply_separator(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+
 // Reads PLY values in either encoding; returns false at the end of the data.
 class PlyValues {
  public:
@@ -346,10 +352,10 @@ class PlyValues {
   bool next(PlyType t, double& value, bool& ok, std::string_view& token) {
     ok = true;
     if (ascii_) {
-      while (pos_ < data_.size() && is_space(data_[pos_])) ++pos_;
+      while (pos_ < data_.size() && is_ply_separator(data_[pos_])) ++pos_;
       if (pos_ >= data_.size()) return false;
       const size_t start = pos_;
-      while (pos_ < data_.size() && !is_space(data_[pos_])) ++pos_;
+      while (pos_ < data_.size() && !is_ply_separator(data_[pos_])) ++pos_;
       token = data_.substr(start, pos_ - start);
       ok = parse_double(token, value);
       return true;
@@ -387,13 +393,13 @@ class PlyValues {
   // on the line it began on, with nothing but spaces after it. Binary: always true.
   void begin_record() {
     if (!ascii_) return;
-    while (pos_ < data_.size() && is_space(data_[pos_])) ++pos_;
+    while (pos_ < data_.size() && is_ply_separator(data_[pos_])) ++pos_;
     record_start_ = pos_;
   }
   bool end_record() const {
     if (!ascii_) return true;
     size_t end = pos_;
-    while (end < data_.size() && data_[end] != '\n' && is_space(data_[end])) ++end;
+    while (end < data_.size() && data_[end] != '\n' && is_ply_separator(data_[end])) ++end;
     if (end < data_.size() && data_[end] != '\n') return false;
     return data_.substr(record_start_, pos_ - record_start_).find('\n') == std::string_view::npos;
   }

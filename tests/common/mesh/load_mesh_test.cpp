@@ -466,6 +466,12 @@ TEST(LoadMesh, RefusesAsciiPlyRecordsThatDoNotFillOneLine) {
                  "face 0 does not fill exactly one line");
   expect_refused(dir.write("vertex.ply", header + "0 0\n0\n1 0 0\n0 1 0\n0 0 1\n" + faces), MeshErrorCode::kMalformed,
                  "vertex 0 does not fill exactly one line");
+  // Vertical tabs and form feeds are no PLY separators (assimp reads them otherwise and aborted
+  // on "\v\v3 0 3 2": fuzz_mesh_ply).
+  expect_refused(dir.write("vtab.ply", header + vertices + faces.substr(0, 16) + "\v\v" + faces.substr(16)),
+                 MeshErrorCode::kMalformed, "face 2");
+  expect_refused(dir.write("formfeed.ply", header + "0 0\f0\n" + vertices.substr(6) + faces), MeshErrorCode::kMalformed,
+                 "vertex 0");
   // Blank lines between records, trailing spaces and CRLF line ends are fine.
   const LoadedMesh ok =
       load_mesh(dir.write("loose.ply", header + "0 0 0 \r\n1 0 0\n\n0 1 0\n0 0 1\n3 0 2 1  \n3 0 1 3\r\n3 0 3 2\n3 1 2 3"));
