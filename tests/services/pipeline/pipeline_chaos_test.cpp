@@ -44,7 +44,8 @@ using gbc_test::Clock;
 using gbc_test::fs::path;
 using namespace std::chrono_literals;
 
-constexpr int kRequests = 300;
+constexpr std::size_t kRequests = 300;      // requests sent, at least: the stream goes on until the calm tail holds kCalmTail
+constexpr std::size_t kCalmTail = 100;     // requests after the first memory reading, at least
 constexpr std::size_t kInFlight = 24;
 constexpr std::size_t kFirstKill = 30;     // results in at the first kill
 constexpr std::size_t kKillEvery = 20;     // results between kills
@@ -98,11 +99,14 @@ TEST(ServicesPipeline, ChaosKillsOfRandomInstancesLoseAndRepeatNothing) {
   std::map<std::string, int> kills;
   std::map<std::string, std::pair<pid_t, long long>> memory_from;  // instance -> (pid, kB) at kMemoryFrom
   std::size_t next_kill = kFirstKill, next_memory_line = 0, last_restart_at = 0, memory_at = 0;
+  // A last restart that takes long on a loaded machine moves the memory reading later: the stream
+  // then grows so that the leak check still covers kCalmTail requests.
+  std::size_t total = kRequests;
   int kill_count = 0;
   const auto started = Clock::now();
   const auto give_up = started + 120s;
-  while ((ids.size() < kRequests || !outstanding.empty() || !restart_due.empty()) && Clock::now() < give_up) {
-    ASSERT_TRUE(gbc_test::top_up(sender, base, "chaos", kRequests, kInFlight, ids, outstanding))
+  while ((ids.size() < total || !outstanding.empty() || !restart_due.empty()) && Clock::now() < give_up) {
+    ASSERT_TRUE(gbc_test::top_up(sender, base, "chaos", total, kInFlight, ids, outstanding))
         << "request " << ids.size() << " could not be written";
     std::this_thread::sleep_for(20ms);
     gbc_test::drop_answered(outstanding, results, sender);
@@ -122,6 +126,7 @@ TEST(ServicesPipeline, ChaosKillsOfRandomInstancesLoseAndRepeatNothing) {
     if (memory_from.empty() && answered >= kMemoryFrom && next_kill >= kLastKill && restart_due.empty() &&
         answered >= last_restart_at + 20) {
       memory_at = answered;
+      total = std::max(kRequests, memory_at + kCalmTail);
       for (const Instance& i : instances) {
         if (kills.count(i.name) != 0) continue;  // survivors only: a restarted instance is still warming up
         const pid_t pid = pipeline.process(i.name).pid();
@@ -162,7 +167,7 @@ TEST(ServicesPipeline, ChaosKillsOfRandomInstancesLoseAndRepeatNothing) {
     }
   }
   const double stream_s = std::chrono::duration<double>(Clock::now() - started).count();
-  std::cerr << kRequests << " requests: " << results.distinct() << " answered in " << stream_s << " s, " << kill_count
+  std::cerr << total << " requests: " << results.distinct() << " answered in " << stream_s << " s, " << kill_count
             << " kills\n";
   EXPECT_TRUE(outstanding.empty()) << outstanding.size() << " requests unanswered after 120 s, e.g. " << *outstanding.begin();
   EXPECT_EQ(kill_count, static_cast<int>((kLastKill - kFirstKill + kKillEvery - 1) / kKillEvery));
@@ -170,7 +175,7 @@ TEST(ServicesPipeline, ChaosKillsOfRandomInstancesLoseAndRepeatNothing) {
   std::this_thread::sleep_for(3s);  // late duplicates (a takeover race) would come within a few heartbeats
   const auto all = results.all();
   const std::set<std::string> sent(ids.begin(), ids.end());
-  ASSERT_EQ(sent.size(), static_cast<std::size_t>(kRequests));
+  ASSERT_EQ(sent.size(), total);
   int duplicates = 0, missing = 0;
   std::map<std::string, int> by_status;
   for (const std::string& id : ids) {
@@ -206,7 +211,6 @@ TEST(ServicesPipeline, ChaosKillsOfRandomInstancesLoseAndRepeatNothing) {
 
   // Memory of the instances never killed, over the calm tail (kMemoryFrom results to the end).
   ASSERT_FALSE(memory_from.empty()) << "no memory reading: the kills and restarts ended too late in the stream";
-  ASSERT_GE(kRequests - memory_at, 100u) << "the calm tail is too short to show a leak";
   int measured = 0;
   for (const Instance& i : instances) {
     gbc_test::ChildProcess& child = pipeline.process(i.name);
@@ -223,7 +227,7 @@ TEST(ServicesPipeline, ChaosKillsOfRandomInstancesLoseAndRepeatNothing) {
               << now_kb << " kB at the end (" << (now_kb - from->second.second) << " kB)\n";
     EXPECT_LT(now_kb - from->second.second, kGrowthBoundKb)
         << i.name << "'s private memory grew from " << from->second.second << " kB to " << now_kb << " kB over "
-        << kRequests - memory_at << " requests";
+        << total - memory_at << " requests";
     ++measured;
   }
   EXPECT_GE(measured, 4) << "one instance of every stage is never killed";
