@@ -88,6 +88,77 @@ class RayTree {
   TriangleBoxTree tree_;
 };
 
+// Bounding boxes of the closed components in a median-split tree, so that finding the other
+// closed components whose box holds a point costs about log2(#boxes), not one check per
+// component (an assembly of many small bodies: bolts, a chain's links).
+class ComponentBoxTree {
+ public:
+  ComponentBoxTree(std::vector<Eigen::Vector3d> lo, std::vector<Eigen::Vector3d> hi, std::vector<int> ids)
+      : lo_(std::move(lo)), hi_(std::move(hi)), ids_(std::move(ids)) {
+    if (!ids_.empty()) build(0, static_cast<int>(ids_.size()));
+  }
+
+  // True when a component other than `own` has a box that holds c strictly.
+  bool any_other_holds(const Eigen::Vector3d& c, int own) const {
+    if (nodes_.empty()) return false;
+    int stack[128];  // median split: depth about log2(#boxes)
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+      const Node& n = nodes_[static_cast<size_t>(stack[--top])];
+      if (!((c.array() > n.lo.array()).all() && (c.array() < n.hi.array()).all())) continue;
+      if (n.left < 0) {
+        for (int k = n.first; k < n.first + n.count; ++k) {
+          const size_t b = static_cast<size_t>(ids_[static_cast<size_t>(k)]);
+          if (static_cast<int>(b) != own && (c.array() > lo_[b].array()).all() && (c.array() < hi_[b].array()).all()) {
+            return true;
+          }
+        }
+        continue;
+      }
+      stack[top++] = n.left;
+      stack[top++] = n.right;
+    }
+    return false;
+  }
+
+ private:
+  struct Node {
+    Eigen::Vector3d lo, hi;
+    int left = -1, right = -1, first = 0, count = 0;
+  };
+  int build(int first, int count) {
+    const int index = static_cast<int>(nodes_.size());
+    nodes_.emplace_back();
+    Eigen::Vector3d lo = lo_[static_cast<size_t>(ids_[static_cast<size_t>(first)])];
+    Eigen::Vector3d hi = hi_[static_cast<size_t>(ids_[static_cast<size_t>(first)])];
+    for (int k = first + 1; k < first + count; ++k) {
+      lo = lo.cwiseMin(lo_[static_cast<size_t>(ids_[static_cast<size_t>(k)])]);
+      hi = hi.cwiseMax(hi_[static_cast<size_t>(ids_[static_cast<size_t>(k)])]);
+    }
+    nodes_[static_cast<size_t>(index)].lo = lo;
+    nodes_[static_cast<size_t>(index)].hi = hi;
+    if (count <= 4) {
+      nodes_[static_cast<size_t>(index)].first = first;
+      nodes_[static_cast<size_t>(index)].count = count;
+      return index;
+    }
+    int axis = 0;
+    (hi - lo).maxCoeff(&axis);
+    const auto centre = [&](int b) { return lo_[static_cast<size_t>(b)](axis) + hi_[static_cast<size_t>(b)](axis); };
+    const auto begin = ids_.begin() + first;
+    std::nth_element(begin, begin + count / 2, begin + count, [&](int a, int b) { return centre(a) < centre(b); });
+    const int left = build(first, count / 2);
+    const int right = build(first + count / 2, count - count / 2);
+    nodes_[static_cast<size_t>(index)].left = left;
+    nodes_[static_cast<size_t>(index)].right = right;
+    return index;
+  }
+  std::vector<Eigen::Vector3d> lo_, hi_;  // per component (index = component)
+  std::vector<int> ids_;                  // the closed components, in leaf order
+  std::vector<Node> nodes_;
+};
+
 // The whole test; faces only when test_faces, vertices only those in query (every one when null).
 HiddenFaces run_hidden(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const Eigen::Ref<const Eigen::MatrixXi>& faces,
                        const HiddenFacesOptions& options, bool test_faces, const std::vector<int>* query) {
@@ -130,6 +201,11 @@ HiddenFaces run_hidden(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const 
     }
   }
   const RayTree tree(vertices, faces, std::move(container_faces));
+  std::vector<int> closed_ids;
+  for (int b = 0; b < out.components; ++b) {
+    if (closed[static_cast<size_t>(b)]) closed_ids.push_back(b);
+  }
+  const ComponentBoxTree boxes(lo, hi, std::move(closed_ids));
   // Fixed generic directions (no axis, no symmetry of a CAD model's grid).
   const Eigen::Vector3d directions[] = {Eigen::Vector3d(0.5773, 0.5774, 0.5775).normalized(),
                                         Eigen::Vector3d(-0.8112, 0.3821, 0.4425).normalized(),
@@ -141,12 +217,7 @@ HiddenFaces run_hidden(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const 
   std::vector<int> touched;
   // Whether point c of component `own` lies inside another closed component (ray parity, majority).
   auto inside_other = [&](const Eigen::Vector3d& c, int own) {
-    bool candidate = false;
-    for (int b = 0; b < out.components && !candidate; ++b) {
-      candidate = b != own && closed[static_cast<size_t>(b)] && (c.array() > lo[static_cast<size_t>(b)].array()).all() &&
-                  (c.array() < hi[static_cast<size_t>(b)].array()).all();
-    }
-    if (!candidate) return false;
+    if (!boxes.any_other_holds(c, own)) return false;
     int inside_votes = 0, outside_votes = 0;
     const int majority = options.rays / 2 + 1;
     for (int r = 0; r < options.rays && inside_votes < majority && outside_votes < majority; ++r) {

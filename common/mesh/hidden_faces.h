@@ -27,9 +27,9 @@ struct HiddenFaces {
 /// tang inside its ferrule, a handle's end inside a hammer head, bodies exported interpenetrating).
 /// Inside is decided by the parity of crossings of `rays` rays in fixed, generic directions
 /// (a majority, so a ray grazing an edge does not decide alone), against an axis-aligned
-/// bounding-box tree of the closed components; only points inside another closed component's
-/// bounding box cast rays. A single-component mesh (every synthetic object, a scan) has none and
-/// costs one component pass.
+/// bounding-box tree of the closed components' faces; only points inside another closed
+/// component's bounding box (found through a tree of those boxes) cast rays. A single-component
+/// mesh (every synthetic object, a scan) has none and costs one component pass.
 /// @param vertices #V x 3 (any unit).  @param faces #F x 3 zero-based indices.
 /// @throws std::invalid_argument on malformed arrays, an index out of range, or rays even or < 1.
 HiddenFaces hidden_faces(const Eigen::Ref<const Eigen::MatrixXd>& vertices,

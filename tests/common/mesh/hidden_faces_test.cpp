@@ -3,9 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "shapes/uv_sphere.h"
 
@@ -124,6 +126,49 @@ TEST(HiddenFaces, VertexQueryAgreesWithTheFullTest) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find(std::to_string(t.vertices.rows())), std::string::npos) << e.what();
   }
+}
+
+// An assembly of many bodies (the component boxes are searched through a tree): a large ball
+// with a 5 x 5 x 5 grid of small balls, those within 0.6 of its radius from its centre inside it, the
+// others out in the open beside it. Exactly the inner small balls are hidden, every face of them.
+TEST(HiddenFaces, AmongManyBodiesExactlyThoseInsideAnotherAreHidden) {
+  const TriangleMesh big = make_uv_sphere(0.1, 24, 48);
+  const TriangleMesh small = make_uv_sphere(0.004, 6, 12);
+  std::vector<Eigen::Vector3d> centres;
+  std::vector<bool> inside;
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 5; ++j) {
+      for (int k = 0; k < 5; ++k) {
+        const Eigen::Vector3d offset(0.025 * (i - 2), 0.025 * (j - 2), 0.025 * (k - 2));
+        const bool in = offset.norm() < 0.06;
+        centres.push_back(in ? offset : offset + Eigen::Vector3d(0.3, 0.0, 0.0));
+        inside.push_back(in);
+      }
+    }
+  }
+  const Eigen::Index bv = big.vertices().rows(), bf = big.faces().rows();
+  const Eigen::Index sv = small.vertices().rows(), sf = small.faces().rows();
+  const Eigen::Index n = static_cast<Eigen::Index>(centres.size());
+  Eigen::MatrixXd vertices(bv + n * sv, 3);
+  Eigen::MatrixXi faces(bf + n * sf, 3);
+  vertices.topRows(bv) = big.vertices();
+  faces.topRows(bf) = big.faces();
+  for (Eigen::Index b = 0; b < n; ++b) {
+    vertices.middleRows(bv + b * sv, sv) = small.vertices().rowwise() + centres[static_cast<size_t>(b)].transpose();
+    faces.middleRows(bf + b * sf, sf) = small.faces().array() + static_cast<int>(bv + b * sv);
+  }
+  const HiddenFaces h = hidden_faces(vertices, faces);
+  EXPECT_EQ(h.components, 1 + n);
+  EXPECT_EQ(h.closed_components, 1 + n);
+  const int inner = static_cast<int>(std::count(inside.begin(), inside.end(), true));
+  ASSERT_GT(inner, 10);
+  ASSERT_LT(inner, n - 10);
+  for (Eigen::Index f = 0; f < faces.rows(); ++f) {
+    const bool expected = f >= bf && inside[static_cast<size_t>((f - bf) / sf)];
+    ASSERT_EQ(h.hidden[static_cast<size_t>(f)], expected) << "face " << f;
+  }
+  EXPECT_EQ(h.hidden_count, inner * static_cast<int>(sf));
+  EXPECT_EQ(h.hidden_vertex_count, inner * static_cast<int>(sv));
 }
 
 TEST(HiddenFaces, BadInputThrowsWithTheValue) {

@@ -1,12 +1,13 @@
 // Chaos (issue 8): two instances of every stage, each with its journal (--state-dir), serve a
-// stream of 300 requests (the 762-vertex sphere, 24 in flight) while a random running stage
+// stream of at least 300 requests (the 762-vertex sphere, 24 in flight) while a random running stage
 // instance is SIGKILLed every 20 results from the 30th to the 130th and started again (same name
 // and state directory) 0.2-1.2 s later; kills may overlap (one instance of each stage is never
 // killed: its memory is measured). Every request is answered exactly once (a KEEP_ALL reader
 // counts every GraspResult sample), all OK, every restarted instance serves again and stops
 // cleanly, and no service's memory grows: over the calm tail (from the 180th result, or later
-// once the last restart is 20 results back, to the end) the private memory (smaps_rollup) of
-// each never-killed instance grows by less than kGrowthBoundKb.
+// once the last restart is 20 results back, to the end; the stream grows so that this tail holds
+// at least 100 requests) the private memory (smaps_rollup) of each never-killed instance grows by
+// less than kGrowthBoundKb.
 //
 // Why that bound can fail: a request held for good costs at least its samples (the sphere's
 // MeshRequest is 28 kB, its SegmentedMesh 34 kB, its PartModels and HandleChoice ~1 kB each,
