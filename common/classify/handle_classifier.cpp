@@ -169,6 +169,17 @@ double HandleClassifier::preference(const Eigen::Ref<const PartCode>& a, const E
   return 0.5 * (static_cast<double>(out.at<float>(0, 0)) - static_cast<double>(out.at<float>(1, 0)));
 }
 
+double HandleClassifier::match_preference(const Eigen::Ref<const PartCode>& a,
+                                          const Eigen::Ref<const PartCode>& b) const {
+  const double larger = std::max(a.segment<3>(kCodeA1).maxCoeff(), b.segment<3>(kCodeA1).maxCoeff());
+  // code_parts gives sizes in (0, 1]; anything else is left as it is for preference().
+  if (!(larger > 0.0) || !std::isfinite(larger)) return preference(a, b);
+  PartCode first = a, second = b;
+  first.segment<3>(kCodeA1) /= larger;
+  second.segment<3>(kCodeA1) /= larger;
+  return preference(first, second);
+}
+
 int HandleClassifier::predict(const TwoPartExample& example) const {
   return preference(example.first, example.second) > 0.0 ? 0 : 1;
 }
@@ -181,11 +192,11 @@ HandleChoice HandleClassifier::choose(const Eigen::Ref<const Eigen::MatrixXd>& c
   const int s = static_cast<int>(codes.cols());
   HandleChoice choice;
   choice.model_version = impl_->version;
-  // All pairwise preferences (S is small: a handful of parts).
+  // All pairwise match preferences (S is small: a handful of parts).
   Eigen::MatrixXd pref = Eigen::MatrixXd::Zero(s, s);
   for (int i = 0; i < s; ++i) {
     for (int j = i + 1; j < s; ++j) {
-      pref(i, j) = preference(codes.col(i), codes.col(j));
+      pref(i, j) = match_preference(codes.col(i), codes.col(j));
       pref(j, i) = -pref(i, j);
     }
   }

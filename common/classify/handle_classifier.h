@@ -40,13 +40,13 @@ struct TournamentMatch {
   int a = 0;             ///< the current winner (the earlier part)
   int b = 0;             ///< the challenger
   int winner = 0;        ///< a or b
-  double margin = 0.0;   ///< (f(winner, loser) - f(loser, winner)) / 2, in [0, 1]: how clear it was
+  double margin = 0.0;   ///< |match_preference(a, b)|, in [0, 1]: how clear it was
 };
 
 /// The classifier's answer for one object.
 struct HandleChoice {
   int handle = -1;                     ///< index of the chosen part (the tournament's winner)
-  std::vector<double> scores;          ///< per part: mean probability-like preference over every other part, [0, 1] (1 part: 1)
+  std::vector<double> scores;          ///< per part: mean probability-like match preference over every other part, [0, 1] (1 part: 1)
   std::vector<TournamentMatch> matches;  ///< the tournament, in order (S - 1 of them)
   std::string model_version;           ///< HandleClassifier::version() of the model used
 };
@@ -87,11 +87,21 @@ class HandleClassifier {
   /// the grasped one of the two.
   double preference(const Eigen::Ref<const PartCode>& a, const Eigen::Ref<const PartCode>& b) const;
 
+  /// The preference of a tournament match between two parts of a multi-part object: the pair
+  /// is judged as the two-part object the network learned from, so both parts' sizes (a1, a2,
+  /// a3) are divided by the larger size of the two before preference() (thesis 3.6.3 considers
+  /// the parts two by two). A match of two parts smaller than the object's largest (a knife's
+  /// handle and bolster beside its blade) then reads as a handle and a bolster, not as two
+  /// specks; when one of the two carries the object's largest size (always, for two parts)
+  /// it is preference() itself.
+  double match_preference(const Eigen::Ref<const PartCode>& a, const Eigen::Ref<const PartCode>& b) const;
+
   /// Which part of a two-part example is grasped (0 or 1), by preference().
   int predict(const TwoPartExample& example) const;
 
   /// The handle of an object of S >= 1 parts (thesis 3.6.3): part 0 meets part 1, the winner
-  /// meets part 2, and so on; plus the per-part score of every part.
+  /// meets part 2, and so on, each match decided by match_preference(); plus the per-part score
+  /// of every part (from the same match preferences).
   /// @param codes 8 x S part codes (code_parts).
   /// @throws std::invalid_argument if codes has not 8 rows or no column.
   HandleChoice choose(const Eigen::Ref<const Eigen::MatrixXd>& codes) const;

@@ -90,7 +90,7 @@ TEST(HandleClassifier, TournamentFollowsThePairwisePreferences) {
     const TournamentMatch& match = c.matches[static_cast<size_t>(j - 1)];
     EXPECT_EQ(match.a, winner);
     EXPECT_EQ(match.b, j);
-    winner = m.preference(codes.col(winner), codes.col(j)) >= 0.0 ? winner : j;
+    winner = m.match_preference(codes.col(winner), codes.col(j)) >= 0.0 ? winner : j;
     EXPECT_EQ(match.winner, winner);
     EXPECT_GE(match.margin, 0.0);
   }
@@ -107,6 +107,36 @@ TEST(HandleClassifier, TournamentFollowsThePairwisePreferences) {
   EXPECT_TRUE(one.matches.empty());
   EXPECT_EQ(one.scores, std::vector<double>{1.0});
   EXPECT_THROW(m.choose(Eigen::MatrixXd(7, 2)), std::invalid_argument);
+}
+
+// A match between two parts smaller than the object's largest is judged as the two-part object
+// they form: every training example, its two parts shrunk to 0.4 of their size beside a third,
+// larger part, is decided as the example itself, and the preference does not depend on the
+// pair's common scale. (With the plain preference of the shrunk codes, 173 of the 864
+// ground-truth examples come out the other way.)
+TEST(HandleClassifier, AMatchIsJudgedAsTheTwoPartObjectOfItsParts) {
+  const HandleClassifier& m = ground_truth_model();
+  const TrainingFeatures f = ground_truth_training_features(72, 1);
+  PartCode large;
+  large << 0.5, 1.0, 0.3, 0.3, 1.0, 0.0, 0.0, 0.0;
+  int same = 0;
+  for (const TwoPartExample& e : f.examples) {
+    Eigen::MatrixXd codes(kPartCodeSize, 3);
+    codes.col(0) = e.first;
+    codes.col(1) = e.second;
+    codes.col(2) = large;
+    codes.block<3, 2>(kCodeA1, 0) *= 0.4;
+    EXPECT_NEAR(m.match_preference(codes.col(0), codes.col(1)), m.preference(e.first, e.second), 1e-6)
+        << e.category << "/" << e.variant;
+    const HandleChoice c = m.choose(codes);
+    ASSERT_EQ(c.matches.size(), 2u);
+    same += c.matches[0].winner == m.predict(e) ? 1 : 0;
+  }
+  EXPECT_EQ(same, static_cast<int>(f.examples.size()));
+  // With the object's largest part in the match it is the plain preference.
+  const TwoPartExample& e = f.examples.front();
+  EXPECT_DOUBLE_EQ(m.match_preference(e.first, e.second), m.preference(e.first, e.second));
+  EXPECT_DOUBLE_EQ(m.match_preference(e.first, e.second), -m.match_preference(e.second, e.first));
 }
 
 TEST(HandleClassifier, BadTrainingDataThrows) {
@@ -196,14 +226,16 @@ int held_out_right_through_pipeline(const HandleClassifier& model, const std::st
 TEST(HandleClassifier, CommittedModelFindsHeldOutHandlesThroughThePipeline) {
   const HandleClassifier* model = committed_model();
   if (model == nullptr) GTEST_SKIP() << "no committed model";
-  for (const std::string name : {"brandy_glass_with_stem", "wine_glass", "tapered_mug"}) {
+  for (const std::string name : {"brandy_glass_with_stem", "wine_glass", "tapered_mug", "knife_with_bolster"}) {
     EXPECT_EQ(held_out_right_through_pipeline(*model, name), 20) << name;
   }
 }
 
-// Not yet through the pipeline (committed model): champagne flute 19 / 20, knife with bolster
-// 19, claw hammer 18. Segmentation alone loses flute 12 (its stem merged); the network picks a
-// knife's bolster (20), a claw hammer's head (13) and a claw (20). Before a stem fitted across
+// Not yet through the pipeline (committed model): champagne flute 19 / 20, claw hammer 18.
+// Segmentation alone loses flute 12 (its stem merged); the network picks a claw hammer's head
+// (13, head and claw one part) and a claw (20). Before a match was judged as the two-part object
+// of its parts (HandleClassifier::match_preference): knife with bolster 19 (its bolster beat the
+// handle in 20). Before a stem fitted across
 // kept its round section when turned (part_model.cpp): flute 18 (its bowl won in 3); before the
 // radius patch narrowed a leaking band (chen_segmentation.h): mug 19 and knife 18 (segmentation
 // lost mug 9 and knife 7); before rigid parts kept their odd size on z and parts cut at both
@@ -212,7 +244,7 @@ TEST(HandleClassifier, CommittedModelFindsHeldOutHandlesThroughThePipeline) {
 TEST(HandleClassifier, DISABLED_CommittedModelFindsHeldOutHandlesThroughThePipelineOpenCases) {
   const HandleClassifier* model = committed_model();
   if (model == nullptr) GTEST_SKIP() << "no committed model";
-  for (const std::string name : {"champagne_flute", "knife_with_bolster", "claw_hammer"}) {
+  for (const std::string name : {"champagne_flute", "claw_hammer"}) {
     EXPECT_EQ(held_out_right_through_pipeline(*model, name), 20) << name;
   }
 }
