@@ -2,6 +2,7 @@
 target_sources(gbc_common PRIVATE
   triangle_mesh.cpp
   mass_properties.cpp
+  box_tree.cpp
   triangle_box_tree.cpp
   hidden_faces.cpp
   mesh_topology.cpp

@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "mesh/box_tree.h"
 #include "mesh/mesh_topology.h"
 #include "mesh/triangle_box_tree.h"
 
@@ -88,31 +89,28 @@ class RayTree {
   TriangleBoxTree tree_;
 };
 
-// Bounding boxes of the closed components in a median-split tree, so that finding the other
-// closed components whose box holds a point costs about log2(#boxes), not one check per
-// component (an assembly of many small bodies: bolts, a chain's links).
-class ComponentBoxTree {
+// The other closed components whose bounding box holds a point, found through a BoxTree of
+// the boxes (about log2(#boxes) checks, not one per component: an assembly of many small bodies).
+class ComponentBoxes {
  public:
-  ComponentBoxTree(std::vector<Eigen::Vector3d> lo, std::vector<Eigen::Vector3d> hi, std::vector<int> ids)
-      : lo_(std::move(lo)), hi_(std::move(hi)), ids_(std::move(ids)) {
-    if (!ids_.empty()) build(0, static_cast<int>(ids_.size()));
-  }
+  ComponentBoxes(const std::vector<Eigen::Vector3d>& lo, const std::vector<Eigen::Vector3d>& hi,
+                 const std::vector<bool>& closed)
+      : ids_(closed_ids(closed)), lo_(rows(lo, ids_)), hi_(rows(hi, ids_)), tree_(lo_, hi_, 0.5 * (lo_ + hi_)) {}
 
-  // True when a component other than `own` has a box that holds c strictly.
+  // True when a closed component other than `own` has a box that holds c strictly.
   bool any_other_holds(const Eigen::Vector3d& c, int own) const {
-    if (nodes_.empty()) return false;
+    const std::vector<BoxTree::Node>& nodes = tree_.nodes();
+    if (nodes.empty()) return false;
     int stack[128];  // median split: depth about log2(#boxes)
     int top = 0;
     stack[top++] = 0;
     while (top > 0) {
-      const Node& n = nodes_[static_cast<size_t>(stack[--top])];
-      if (!((c.array() > n.lo.array()).all() && (c.array() < n.hi.array()).all())) continue;
+      const BoxTree::Node& n = nodes[static_cast<size_t>(stack[--top])];
+      if (!holds(n.lo, n.hi, c)) continue;
       if (n.left < 0) {
         for (int k = n.first; k < n.first + n.count; ++k) {
-          const size_t b = static_cast<size_t>(ids_[static_cast<size_t>(k)]);
-          if (static_cast<int>(b) != own && (c.array() > lo_[b].array()).all() && (c.array() < hi_[b].array()).all()) {
-            return true;
-          }
+          const int i = tree_.item(k);
+          if (ids_[static_cast<size_t>(i)] != own && holds(lo_.row(i).transpose(), hi_.row(i).transpose(), c)) return true;
         }
         continue;
       }
@@ -123,40 +121,24 @@ class ComponentBoxTree {
   }
 
  private:
-  struct Node {
-    Eigen::Vector3d lo, hi;
-    int left = -1, right = -1, first = 0, count = 0;
-  };
-  int build(int first, int count) {
-    const int index = static_cast<int>(nodes_.size());
-    nodes_.emplace_back();
-    Eigen::Vector3d lo = lo_[static_cast<size_t>(ids_[static_cast<size_t>(first)])];
-    Eigen::Vector3d hi = hi_[static_cast<size_t>(ids_[static_cast<size_t>(first)])];
-    for (int k = first + 1; k < first + count; ++k) {
-      lo = lo.cwiseMin(lo_[static_cast<size_t>(ids_[static_cast<size_t>(k)])]);
-      hi = hi.cwiseMax(hi_[static_cast<size_t>(ids_[static_cast<size_t>(k)])]);
-    }
-    nodes_[static_cast<size_t>(index)].lo = lo;
-    nodes_[static_cast<size_t>(index)].hi = hi;
-    if (count <= 4) {
-      nodes_[static_cast<size_t>(index)].first = first;
-      nodes_[static_cast<size_t>(index)].count = count;
-      return index;
-    }
-    int axis = 0;
-    (hi - lo).maxCoeff(&axis);
-    const auto centre = [&](int b) { return lo_[static_cast<size_t>(b)](axis) + hi_[static_cast<size_t>(b)](axis); };
-    const auto begin = ids_.begin() + first;
-    std::nth_element(begin, begin + count / 2, begin + count, [&](int a, int b) { return centre(a) < centre(b); });
-    const int left = build(first, count / 2);
-    const int right = build(first + count / 2, count - count / 2);
-    nodes_[static_cast<size_t>(index)].left = left;
-    nodes_[static_cast<size_t>(index)].right = right;
-    return index;
+  static bool holds(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Eigen::Vector3d& c) {
+    return (c.array() > lo.array()).all() && (c.array() < hi.array()).all();
   }
-  std::vector<Eigen::Vector3d> lo_, hi_;  // per component (index = component)
-  std::vector<int> ids_;                  // the closed components, in leaf order
-  std::vector<Node> nodes_;
+  static std::vector<int> closed_ids(const std::vector<bool>& closed) {
+    std::vector<int> ids;
+    for (size_t b = 0; b < closed.size(); ++b) {
+      if (closed[b]) ids.push_back(static_cast<int>(b));
+    }
+    return ids;
+  }
+  static Eigen::MatrixXd rows(const std::vector<Eigen::Vector3d>& corners, const std::vector<int>& ids) {
+    Eigen::MatrixXd m(static_cast<Eigen::Index>(ids.size()), 3);
+    for (size_t i = 0; i < ids.size(); ++i) m.row(static_cast<Eigen::Index>(i)) = corners[static_cast<size_t>(ids[i])].transpose();
+    return m;
+  }
+  std::vector<int> ids_;    // the closed components, by item
+  Eigen::MatrixXd lo_, hi_;  // their boxes, by item
+  BoxTree tree_;
 };
 
 // The whole test; faces only when test_faces, vertices only those in query (every one when null).
@@ -201,11 +183,7 @@ HiddenFaces run_hidden(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const 
     }
   }
   const RayTree tree(vertices, faces, std::move(container_faces));
-  std::vector<int> closed_ids;
-  for (int b = 0; b < out.components; ++b) {
-    if (closed[static_cast<size_t>(b)]) closed_ids.push_back(b);
-  }
-  const ComponentBoxTree boxes(lo, hi, std::move(closed_ids));
+  const ComponentBoxes boxes(lo, hi, closed);
   // Fixed generic directions (no axis, no symmetry of a CAD model's grid).
   const Eigen::Vector3d directions[] = {Eigen::Vector3d(0.5773, 0.5774, 0.5775).normalized(),
                                         Eigen::Vector3d(-0.8112, 0.3821, 0.4425).normalized(),

@@ -1,5 +1,6 @@
 # Tests of common/mesh (explicit list).
 gbc_add_test(mesh_topology_test SOURCES mesh_topology_test.cpp)
+gbc_add_test(box_tree_test SOURCES box_tree_test.cpp)
 gbc_add_test(triangle_box_tree_test SOURCES triangle_box_tree_test.cpp)
 gbc_add_test(hidden_faces_test SOURCES hidden_faces_test.cpp)
 gbc_add_test(vertex_normals_test SOURCES vertex_normals_test.cpp)
