@@ -3,51 +3,22 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
-#include <regex>
 #include <sstream>
 
 #include "classify/handle_classifier.h"
 #include "classify/mesh_handle.h"
+#include "classify/workshop_tool_grasp.h"
 #include "command_line.h"
 #include "dds/installed_file.h"
 #include "exit_status.h"
 #include "mesh/load_mesh.h"
 #include "segment_options.h"
-#include "segmentation/surface_closest_point.h"
 #include "subcommands.h"
 
 namespace gbc::cli {
 
 /// The model named by --model (handle_command.cpp).
 HandleClassifier load_handle_model(const CommandLine& cmd);
-
-namespace {
-
-// The translation of GRASP_WRT_MESH (a row-major 4 x 4 list of lists, metres, mesh frame) in
-// a workshop-tools Inertia.yaml. Throws std::runtime_error naming the file when absent.
-Eigen::Vector3d read_grasp_origin(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read '" + path + "'");
-  std::string line;
-  while (std::getline(in, line)) {
-    const auto key = line.find("GRASP_WRT_MESH:");
-    if (key == std::string::npos) continue;
-    const std::string rest = line.substr(key + 15);
-    static const std::regex number(R"([-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?)");
-    std::vector<double> values;
-    for (auto it = std::sregex_iterator(rest.begin(), rest.end(), number); it != std::sregex_iterator(); ++it) {
-      values.push_back(std::stod(it->str()));
-    }
-    if (values.size() != 16) {
-      throw std::runtime_error("'" + path + "': GRASP_WRT_MESH has " + std::to_string(values.size()) +
-                               " numbers, expected 16");
-    }
-    return Eigen::Vector3d(values[3], values[7], values[11]);
-  }
-  throw std::runtime_error("'" + path + "' has no GRASP_WRT_MESH");
-}
-
-}  // namespace
 
 int run_eval_handle(const std::vector<std::string>& args) {
   CommandLine cmd("gbc eval-handle DIR... [--model MODEL.yml] [--json]",
@@ -84,7 +55,7 @@ int run_eval_handle(const std::vector<std::string>& args) {
     while (!name.empty() && name.back() == '/') name.pop_back();
     name = name.substr(name.find_last_of('/') + 1);
     try {
-      const Eigen::Vector3d grasp = read_grasp_origin(dir + "/Inertia.yaml");  // metres
+      const Eigen::Vector3d grasp = read_workshop_grasp_origin(dir + "/Inertia.yaml");  // metres
       MeshLoadOptions load_options;
       load_options.unit = LengthUnit::kMillimetre;
       const LoadedMesh loaded = load_mesh(dir + "/mesh.ply", load_options);  // -> metres
@@ -92,14 +63,13 @@ int run_eval_handle(const std::vector<std::string>& args) {
       MeshSegmentation s = run_segmentation(cmd, v, loaded.mesh.faces());
       const double seg_seconds = s.diagnostics.seconds_total;
       const MeshHandle h = find_mesh_handle(v, loaded.mesh.faces(), std::move(s), *model);
-      const SurfaceClosestPoint surface(v, loaded.mesh.faces());
-      const SurfaceClosestPoint::Hit near = surface.closest(grasp);
-      const int grasp_part = h.segmentation.face_labels(near.face);
+      const SurfacePart near = surface_part_nearest(v, loaded.mesh.faces(), h.segmentation.face_labels, grasp);
+      const int grasp_part = near.part;
       const bool hit = grasp_part == h.choice.handle;
       hits += hit ? 1 : 0;
       ++tools;
       const double seconds = seg_seconds + h.seconds_fitting + h.seconds_classification;
-      const double dist_mm = 1000.0 * std::sqrt(near.squared_distance);
+      const double dist_mm = 1000.0 * near.distance;
       if (cmd.flag("--json")) {
         std::printf("{\"tool\": \"%s\", \"faces\": %ld, \"parts\": %d, \"handle\": %d, \"score\": %.4f, "
                     "\"grasp_part\": %d, \"grasp_distance_mm\": %.2f, \"seconds\": %.2f, \"hit\": %s}\n",

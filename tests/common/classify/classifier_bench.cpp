@@ -5,12 +5,15 @@
 // far on one training order. Prints a markdown table; not a ctest.
 //
 //   classifier_bench [--features FEATURES.csv] [--seeds K] [--variants V] [--save-models DIR]
+//                    [--tools DIR...]
 //
 // --features defaults to the committed cache (common/classify/model/training_features.csv); seeds
 // 1..K (default 6); variants 1..V of each held-out object with seed 2024, as the tests (default
 // 20); --save-models writes DIR/handle_model_seedS.yml for `gbc eval-handle --model`. A variant is
 // right when most vertices of the chosen part carry the generator's grasped label (as
-// HandleClassifier.CommittedModelFindsHeldOutHandlesThroughThePipeline counts).
+// HandleClassifier.CommittedModelFindsHeldOutHandlesThroughThePipeline counts). --tools scores the
+// same networks on Workshop Tools Dataset folders as `gbc eval-handle` does (a hit when the
+// surface point nearest to the person's grasp lies on the chosen part), one column per seed.
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -24,7 +27,9 @@
 #include "classify/mesh_handle.h"
 #include "classify/training_archetypes.h"
 #include "classify/training_features.h"
+#include "classify/workshop_tool_grasp.h"
 #include "held_out_mesh.h"
+#include "mesh/load_mesh.h"
 #include "shapes/synthetic_object.h"
 
 namespace {
@@ -53,9 +58,32 @@ CodedObject code_held_out(const std::string& name, int variant, const HandleClas
   return c;
 }
 
+// One workshop tool as the pipeline codes it, and the part the person grasps.
+struct CodedTool {
+  std::string name;
+  Eigen::MatrixXd codes;  // 8 x S
+  int grasp_part = -1;    // the segmented part under the person's grasp
+};
+
+CodedTool code_tool(std::string dir, const HandleClassifier& any_model) {
+  while (!dir.empty() && dir.back() == '/') dir.pop_back();
+  CodedTool t;
+  t.name = dir.substr(dir.find_last_of('/') + 1);
+  MeshLoadOptions load;
+  load.unit = LengthUnit::kMillimetre;  // the dataset's meshes; the grasp frame is in metres
+  const LoadedMesh mesh = load_mesh(dir + "/mesh.ply", load);
+  const MeshHandle h = find_mesh_handle(mesh.mesh.vertices(), mesh.mesh.faces(), any_model);
+  t.codes = h.codes;
+  t.grasp_part = surface_part_nearest(mesh.mesh.vertices(), mesh.mesh.faces(), h.segmentation.face_labels,
+                                      read_workshop_grasp_origin(dir + "/Inertia.yaml"))
+                     .part;
+  return t;
+}
+
 int run(int argc, char** argv) {
   std::string features_path = std::string(GBC_SOURCE_DIR) + "/common/classify/model/training_features.csv";
   std::string save_dir;
+  std::vector<std::string> tool_dirs;
   int seeds = 6, variants = 20;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -68,10 +96,12 @@ int run(int argc, char** argv) {
       variants = std::atoi(argv[++i]);
     } else if (a == "--save-models" && has_value) {
       save_dir = argv[++i];
+    } else if (a == "--tools" && has_value) {
+      while (i + 1 < argc && std::strncmp(argv[i + 1], "--", 2) != 0) tool_dirs.emplace_back(argv[++i]);
     } else {
       std::fprintf(stderr,
                    "usage: classifier_bench [--features FEATURES.csv] [--seeds K] [--variants V] "
-                   "[--save-models DIR]\n");
+                   "[--save-models DIR] [--tools DIR...]\n");
       return 2;
     }
   }
@@ -134,6 +164,27 @@ int run(int argc, char** argv) {
     const int chosen = o.label[static_cast<size_t>(models.front().choose(o.codes).handle)];
     if (chosen != o.grasped) std::printf(" %s/%d (chose generator part %d)", o.name.c_str(), o.variant, chosen);
   }
+  std::printf("\n");
+  if (tool_dirs.empty()) return 0;
+  std::vector<CodedTool> tools;
+  for (const std::string& dir : tool_dirs) tools.push_back(code_tool(dir, models.front()));
+  std::printf("\nWorkshop tools: chosen part / the part under the person's grasp (gbc eval-handle's hit)\n\n| tool |");
+  for (int s = 1; s <= seeds; ++s) std::printf(" seed %d |", s);
+  std::printf("\n|---|");
+  for (int s = 1; s <= seeds; ++s) std::printf("---|");
+  std::printf("\n");
+  std::vector<int> hits(static_cast<size_t>(seeds), 0);
+  for (const CodedTool& t : tools) {
+    std::printf("| %s |", t.name.c_str());
+    for (int s = 0; s < seeds; ++s) {
+      const int chosen = models[static_cast<size_t>(s)].choose(t.codes).handle;
+      hits[static_cast<size_t>(s)] += chosen == t.grasp_part ? 1 : 0;
+      std::printf(" %d/%d %s |", chosen, t.grasp_part, chosen == t.grasp_part ? "hit" : "miss");
+    }
+    std::printf("\n");
+  }
+  std::printf("| hits |");
+  for (int h : hits) std::printf(" %d of %zu |", h, tools.size());
   std::printf("\n");
   return 0;
 }
