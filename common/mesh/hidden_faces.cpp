@@ -93,9 +93,9 @@ class RayTree {
 // the boxes (about log2(#boxes) checks, not one per component: an assembly of many small bodies).
 class ComponentBoxes {
  public:
-  ComponentBoxes(const std::vector<Eigen::Vector3d>& lo, const std::vector<Eigen::Vector3d>& hi,
-                 const std::vector<bool>& closed)
-      : ids_(closed_ids(closed)), lo_(rows(lo, ids_)), hi_(rows(hi, ids_)), tree_(lo_, hi_, 0.5 * (lo_ + hi_)) {}
+  // Item k is component ids[k], its box the rows k of lo and hi.
+  ComponentBoxes(std::vector<int> ids, Eigen::MatrixXd lo, Eigen::MatrixXd hi)
+      : ids_(std::move(ids)), lo_(std::move(lo)), hi_(std::move(hi)), tree_(lo_, hi_, 0.5 * (lo_ + hi_)) {}
 
   // True when a closed component other than `own` has a box that holds c strictly.
   bool any_other_holds(const Eigen::Vector3d& c, int own) const {
@@ -123,18 +123,6 @@ class ComponentBoxes {
  private:
   static bool holds(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Eigen::Vector3d& c) {
     return (c.array() > lo.array()).all() && (c.array() < hi.array()).all();
-  }
-  static std::vector<int> closed_ids(const std::vector<bool>& closed) {
-    std::vector<int> ids;
-    for (size_t b = 0; b < closed.size(); ++b) {
-      if (closed[b]) ids.push_back(static_cast<int>(b));
-    }
-    return ids;
-  }
-  static Eigen::MatrixXd rows(const std::vector<Eigen::Vector3d>& corners, const std::vector<int>& ids) {
-    Eigen::MatrixXd m(static_cast<Eigen::Index>(ids.size()), 3);
-    for (size_t i = 0; i < ids.size(); ++i) m.row(static_cast<Eigen::Index>(i)) = corners[static_cast<size_t>(ids[i])].transpose();
-    return m;
   }
   std::vector<int> ids_;    // the closed components, by item
   Eigen::MatrixXd lo_, hi_;  // their boxes, by item
@@ -169,21 +157,28 @@ HiddenFaces run_hidden(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const 
   out.closed_components = static_cast<int>(std::count(closed.begin(), closed.end(), true));
   if (out.closed_components == 0) return out;
 
-  // Bounding boxes of the closed components; the tree holds their faces.
-  const Eigen::Vector3d inf = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  std::vector<Eigen::Vector3d> lo(static_cast<size_t>(out.components), inf), hi(static_cast<size_t>(out.components), -inf);
+  // Bounding boxes of the closed components (row k: component closed_ids[k]); the ray tree
+  // holds their faces.
+  std::vector<int> item_of(static_cast<size_t>(out.components), -1), closed_ids;
+  for (int b = 0; b < out.components; ++b) {
+    if (!closed[static_cast<size_t>(b)]) continue;
+    item_of[static_cast<size_t>(b)] = static_cast<int>(closed_ids.size());
+    closed_ids.push_back(b);
+  }
+  Eigen::MatrixXd lo = Eigen::MatrixXd::Constant(out.closed_components, 3, std::numeric_limits<double>::infinity());
+  Eigen::MatrixXd hi = -lo;
   std::vector<int> container_faces;
   for (int f = 0; f < nf; ++f) {
-    const size_t c = static_cast<size_t>(face_component(f));
-    if (!closed[c]) continue;
+    const int k = item_of[static_cast<size_t>(face_component(f))];
+    if (k < 0) continue;
     container_faces.push_back(f);
-    for (int k = 0; k < 3; ++k) {
-      lo[c] = lo[c].cwiseMin(vertices.row(faces(f, k)).transpose());
-      hi[c] = hi[c].cwiseMax(vertices.row(faces(f, k)).transpose());
+    for (int c = 0; c < 3; ++c) {
+      lo.row(k) = lo.row(k).cwiseMin(vertices.row(faces(f, c)));
+      hi.row(k) = hi.row(k).cwiseMax(vertices.row(faces(f, c)));
     }
   }
   const RayTree tree(vertices, faces, std::move(container_faces));
-  const ComponentBoxes boxes(lo, hi, closed);
+  const ComponentBoxes boxes(std::move(closed_ids), std::move(lo), std::move(hi));
   // Fixed generic directions (no axis, no symmetry of a CAD model's grid).
   const Eigen::Vector3d directions[] = {Eigen::Vector3d(0.5773, 0.5774, 0.5775).normalized(),
                                         Eigen::Vector3d(-0.8112, 0.3821, 0.4425).normalized(),

@@ -1,9 +1,7 @@
 // gbc eval-handle: does the chosen handle contain the point where a person grasps the tool?
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <optional>
-#include <sstream>
 
 #include "classify/handle_classifier.h"
 #include "classify/mesh_handle.h"

@@ -58,6 +58,16 @@ CodedObject code_held_out(const std::string& name, int variant, const HandleClas
   return c;
 }
 
+// A markdown table header: `first`, one column per seed, then the `extra` columns.
+void print_seed_header(const char* first, int seeds, const std::vector<const char*>& extra) {
+  std::printf("| %s |", first);
+  for (int s = 1; s <= seeds; ++s) std::printf(" seed %d |", s);
+  for (const char* e : extra) std::printf(" %s |", e);
+  std::printf("\n|---|");
+  for (size_t c = 0; c < static_cast<size_t>(seeds) + extra.size(); ++c) std::printf("---|");
+  std::printf("\n");
+}
+
 // One workshop tool as the pipeline codes it, and the part the person grasps.
 struct CodedTool {
   std::string name;
@@ -126,11 +136,7 @@ int run(int argc, char** argv) {
   }
   std::printf("Held-out objects right of %d variants, features %s (%zu examples)\n\n", variants,
               features_path.c_str(), features.examples.size());
-  std::printf("| object |");
-  for (int s = 1; s <= seeds; ++s) std::printf(" seed %d |", s);
-  std::printf(" segmentation lost it |\n|---|");
-  for (int s = 0; s <= seeds; ++s) std::printf("---|");
-  std::printf("\n");
+  print_seed_header("object", seeds, {"segmentation lost it"});
   std::vector<int> totals(static_cast<size_t>(seeds), 0);
   for (const std::string& name : list_held_out_objects()) {
     std::printf("| %s |", name.c_str());
@@ -168,11 +174,8 @@ int run(int argc, char** argv) {
   if (tool_dirs.empty()) return 0;
   std::vector<CodedTool> tools;
   for (const std::string& dir : tool_dirs) tools.push_back(code_tool(dir, models.front()));
-  std::printf("\nWorkshop tools: chosen part / the part under the person's grasp (gbc eval-handle's hit)\n\n| tool |");
-  for (int s = 1; s <= seeds; ++s) std::printf(" seed %d |", s);
-  std::printf("\n|---|");
-  for (int s = 1; s <= seeds; ++s) std::printf("---|");
-  std::printf("\n");
+  std::printf("\nWorkshop tools: chosen part / the part under the person's grasp (gbc eval-handle's hit)\n\n");
+  print_seed_header("tool", seeds, {});
   std::vector<int> hits(static_cast<size_t>(seeds), 0);
   for (const CodedTool& t : tools) {
     std::printf("| %s |", t.name.c_str());
