@@ -75,6 +75,7 @@ planner:                                # HandlePlanOptions (common/pipeline/pla
     rank_tolerance: 1e-09               # singular values below this times the largest count as zero (rank check before qhull), >= 0
     tolerance: 1e-09                    # force closure iff every facet is farther than this x max |w_i| from the origin, >= 0
   quality_threshold: 0                  # Th: re-draw the n-1 fingers while their basis quality is below (0: no constraint, Th0), >= 0
+  closed_form_quality: true             # 4 fingers, 3 edges: reject first fingers below quality_threshold in closed form before the elimination (same draws rejected, same grasp; false only to compare)
   redraw_closed_first: true             # re-draw the n-1 fingers when they are force closure on their own (the thesis draws them 'not in force-closure'; any nth finger would do)
   alpha: 0.9                            # after drawing n-1 fingers: with probability alpha try ONE nth finger, otherwise up to nmax (5.2.2), [0, 1]
   nmax: 0                               # nth fingers tried with the same n-1 fingers in the "many" branch; 0: the number of candidates

@@ -6,6 +6,7 @@ target_sources(gbc_common PRIVATE
   contact.cpp
   contact_wrenches.cpp
   wrench_determinants.cpp
+  three_finger_volumes.cpp
   positive_dependency.cpp
   wrench_basis.cpp
   new_force_closure.cpp

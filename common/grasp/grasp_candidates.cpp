@@ -80,6 +80,7 @@ GraspCandidates::GraspCandidates(const Eigen::Ref<const Eigen::MatrixXd>& positi
   normals_.rowwise().normalize();
   spread_ = line_spread(positions_);
   cone_margin_ = cone_margin_along_mean_normal(*this, nullptr);
+  if (wrenches_.edges == 3) three_finger_volumes_.emplace(positions_, edge_wrenches_, wrenches_);
 }
 
 }  // namespace gbc

@@ -1,9 +1,11 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "grasp/contact_wrenches.h"
+#include "grasp/three_finger_volumes.h"
 
 namespace gbc {
 
@@ -58,6 +60,9 @@ class GraspCandidates {
   const LineSpread& spread() const { return spread_; }
   /// cone_margin_along_mean_normal of all candidates, computed once (the planner's one-sided check).
   double cone_margin() const { return cone_margin_; }
+  /// The closed-form quality(L) of three fingers (ThreeFingerVolumes) over these candidates, or
+  /// nullptr unless the cones have 3 edges.
+  const ThreeFingerVolumes* three_finger_volumes() const { return three_finger_volumes_ ? &*three_finger_volumes_ : nullptr; }
 
  private:
   Eigen::MatrixXd positions_;
@@ -69,6 +74,7 @@ class GraspCandidates {
   WrenchMatrix normal_wrenches_;
   LineSpread spread_;
   double cone_margin_ = 0.0;
+  std::optional<ThreeFingerVolumes> three_finger_volumes_;
 };
 
 }  // namespace gbc

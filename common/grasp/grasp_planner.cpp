@@ -169,6 +169,15 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
   if (o.method == ForceClosureMethod::kClassic) test_options.best_basis_only = true;  // quality(L) only
   NewForceClosureTest test(test_options);
   const bool closure_first = o.method == ForceClosureMethod::kClassic || !o.new_test.best_basis_only;
+  // Three first fingers, three edges, a threshold on the normalised volume: the closed form
+  // rejects most draws below it without the elimination. It is exact up to rounding; draws
+  // within the margin of the threshold go on to the elimination, which decides them as before.
+  const ThreeFingerVolumes* closed_form =
+      o.closed_form_quality && n == 4 && m == 3 && o.quality_threshold > 0.0 &&
+              test_options.basis.measure == BasisQuality::kNormalisedVolume
+          ? candidates.three_finger_volumes()
+          : nullptr;
+  const double closed_form_below = o.quality_threshold * (1.0 - 1e-9);
 
   auto spaced = [&](int candidate, int upto) {
     for (int k = 0; k < upto; ++k) {
@@ -198,6 +207,10 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
     }
     if (!ok || !non_aligned(first_points, o.alignment_tolerance)) {
       ++r.rejected_geometry;
+      continue;
+    }
+    if (closed_form != nullptr && closed_form->max_volume(first[0], first[1], first[2]) < closed_form_below) {
+      ++r.rejected_threshold;
       continue;
     }
     for (int k = 0; k < n - 1; ++k) {

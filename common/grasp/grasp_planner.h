@@ -29,6 +29,7 @@ struct GraspPlannerOptions {
   NewForceClosureOptions new_test;              ///< nth-finger wrenches, bases, tolerance (kNew)
   HullForceClosureOptions hull;                 ///< tolerances of the classic test and of the reported quality
   double quality_threshold = 0.0;               ///< Th: re-draw the n-1 fingers while their quality(L) (new_test.basis.measure) is below (0: no constraint, Th0)
+  bool closed_form_quality = true;              ///< 4 fingers, 3 edges, normalised volume: reject first fingers below quality_threshold by the closed form (ThreeFingerVolumes, ~250 flops) before the elimination; the same draws are rejected, so the same grasp is found (false: the elimination decides every draw, to compare)
   bool redraw_closed_first = true;              ///< re-draw the n-1 fingers when their own wrenches are already force closure (5.2.1 and 5.2.2 draw first fingers "not in force-closure"): any nth finger would do, so the new test accepts every one and brings no quality (about a third of the draws on the sphere); both methods use the same check
 
   double alpha = 0.9;                           ///< after drawing n-1 fingers: with probability alpha try ONE nth finger, otherwise up to nmax (5.2.2; 0.9 was the thesis' best at Th0)

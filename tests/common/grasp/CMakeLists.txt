@@ -5,6 +5,7 @@ find_library(GLPK_LIBRARY glpk)
 
 gbc_add_test(grasp_mechanics_test SOURCES grasp_mechanics_test.cpp)
 gbc_add_test(wrench_determinants_test SOURCES wrench_determinants_test.cpp)
+gbc_add_test(three_finger_volumes_test SOURCES three_finger_volumes_test.cpp)
 gbc_add_test(positive_dependency_test SOURCES positive_dependency_test.cpp)
 gbc_add_test(force_closure_certificate_test SOURCES force_closure_certificate_test.cpp)
 gbc_add_test(grasp_planner_test SOURCES grasp_planner_test.cpp)

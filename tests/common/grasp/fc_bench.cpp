@@ -435,12 +435,14 @@ const char* kRowHeader =
 // alpha = 1 (same draw path as both planners: non-aligned, quality(L) >= threshold, not force
 // closure) and tests one nth finger on each with a test that never accepts (new test, every
 // basis, an unreachable tolerance), mean over runs.
-double probe_draws_ms(const Object& o, double threshold, std::int64_t draws, int runs, std::uint64_t seed) {
+double probe_draws_ms(const Object& o, double threshold, std::int64_t draws, int runs, std::uint64_t seed,
+                      bool closed_form = true) {
   std::vector<double> cpu;
   for (int run = 0; run < runs; ++run) {
     GraspPlannerOptions p;
     p.wrenches = o.wrenches;
     p.new_test.tolerance = 1e300;
+    p.closed_form_quality = closed_form;
     p.quality_threshold = threshold;
     p.alpha = 1.0;
     p.seed = seed + static_cast<std::uint64_t>(run);
@@ -513,11 +515,13 @@ void rapidity_tables(const Object& o, int runs, std::uint64_t seed, double budge
   // still need the classic planner's passing draws per grasp D: floor = P(1) + (D - 1) x d, with
   // P(k) the time of a call making k passing draws and d = (P(21) - P(1)) / 20 the cost of one
   // more (each probe draw also pays one rejected new test, ~0.3 us: the floor is a hair high).
+  // The same probes with closed_form_quality off give d as the elimination alone decides the
+  // threshold: the baseline of the closed form (ThreeFingerVolumes), measured in the same run.
   std::printf("\n## %s: floor at alpha = 1: time per grasp of a free test as complete as qhull (shared draws only), %d runs per probe\n",
               o.name.c_str(), runs);
-  std::printf("| threshold | classic ms per grasp (mean) | classic passing draws per grasp D (mean) | first call P(1) ms | ms per further passing draw d | floor ms | floor / classic | ");
+  std::printf("| threshold | classic ms per grasp (mean) | classic passing draws per grasp D (mean) | first call P(1) ms | ms per further passing draw d | d, elimination only | closed form speed-up of d | floor ms | floor / classic | ");
   for (std::size_t v = 0; v < kVariantCount; ++v) std::printf("%s / classic (means) | ", kVariants[v].name);
-  std::printf("\n|---|---|---|---|---|---|---|");
+  std::printf("\n|---|---|---|---|---|---|---|---|---|");
   for (std::size_t v = 0; v < kVariantCount; ++v) std::printf("---|");
   std::printf("\n");
   for (std::size_t k = 0; k < o.thresholds.size(); ++k) {
@@ -525,9 +529,12 @@ void rapidity_tables(const Object& o, int runs, std::uint64_t seed, double budge
     const double draws = mean_of(classic_th[k].nth_tests);
     const double first = probe_draws_ms(o, o.thresholds[k], 1, runs, seed);
     const double more = (probe_draws_ms(o, o.thresholds[k], 21, runs, seed) - first) / 20.0;
+    const double first_eliminated = probe_draws_ms(o, o.thresholds[k], 1, runs, seed, false);
+    const double more_eliminated =
+        (probe_draws_ms(o, o.thresholds[k], 21, runs, seed, false) - first_eliminated) / 20.0;
     const double floor_ms = first + std::max(0.0, draws - 1.0) * more;
-    std::printf("| Th%zu | %.4f | %.2f | %.4f | %.4f | %.4f | %.1f %% | ", k, classic_ms, draws, first, more, floor_ms,
-                100 * floor_ms / classic_ms);
+    std::printf("| Th%zu | %.4f | %.2f | %.4f | %.4f | %.4f | %.2f x | %.4f | %.1f %% | ", k, classic_ms, draws, first, more,
+                more_eliminated, more_eliminated / more, floor_ms, 100 * floor_ms / classic_ms);
     for (std::size_t v = 0; v < kVariantCount; ++v) std::printf("%.1f %% | ", 100 * mean_of(new_th[v][k].cpu_ms) / classic_ms);
     std::printf("\n");
   }

@@ -124,6 +124,41 @@ TEST(GraspPlannerTest, ClassicMethodAndThresholdAlsoFindGrasps) {
   EXPECT_GE(strict.basis_quality, 0.05);
 }
 
+// The closed form only spares the elimination: with it the planner rejects exactly the draws the
+// elimination rejects, so every seed finds the same grasp after the same draws, for both methods,
+// at every threshold and on both fixture handles.
+TEST(GraspPlannerTest, ClosedFormQualityRejectsTheDrawsTheEliminationRejects) {
+  for (const Candidates& c : {sphere_candidates(), mug_handle_candidates()}) {
+    for (const ForceClosureMethod method : {ForceClosureMethod::kNew, ForceClosureMethod::kClassic}) {
+      for (const double threshold : {0.02, 0.1, 0.3}) {
+        for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+          GraspPlannerOptions o;
+          o.wrenches.torque_length = c.length;
+          o.method = method;
+          o.quality_threshold = threshold;
+          o.alpha = 1.0;
+          o.seed = seed;
+          o.max_first_draws = 20000;  // the mug handle has few locations above 0.3
+          o.time_budget_ms = 0.0;
+          const GraspPlanResult fast = plan_grasp(c.positions, c.normals, c.com, o);
+          o.closed_form_quality = false;
+          const GraspPlanResult slow = plan_grasp(c.positions, c.normals, c.com, o);
+          const std::string where = "threshold " + std::to_string(threshold) + " seed " + std::to_string(seed);
+          EXPECT_EQ(fast.status, slow.status) << where;
+          EXPECT_EQ(fast.candidate_indices, slow.candidate_indices) << where;
+          EXPECT_EQ(fast.first_draws, slow.first_draws) << where;
+          EXPECT_EQ(fast.rejected_threshold, slow.rejected_threshold) << where;
+          EXPECT_EQ(fast.nth_tests, slow.nth_tests) << where;
+          EXPECT_EQ(fast.basis_quality, slow.basis_quality) << where;
+          if (fast.status == GraspStatus::kForceClosure) {
+            EXPECT_GE(fast.basis_quality, threshold) << where;
+          }
+        }
+      }
+    }
+  }
+}
+
 TEST(GraspPlannerTest, BestOfKIsAtLeastAsGoodAsTheFirst) {
   const Candidates c = sphere_candidates();
   GraspPlannerOptions o;
