@@ -75,6 +75,8 @@ planner:                                # HandlePlanOptions (common/pipeline/pla
     rank_tolerance: 1e-09               # singular values below this times the largest count as zero (rank check before qhull), >= 0
     tolerance: 1e-09                    # force closure iff every facet is farther than this x max |w_i| from the origin, >= 0
   quality_threshold: 0                  # Th: re-draw the n-1 fingers while their basis quality is below (0: no constraint, Th0), >= 0
+  quality_quantile: 0.75                # in [0, 1): also re-draw the n-1 fingers below this quantile of their quality over quantile_samples sampled draws (the thesis' per-object threshold; 0.9 ~ Th4); 0: off
+  quantile_samples: 200                 # draws of the n-1 fingers sampled for quality_quantile, >= 1
   closed_form_quality: true             # 4 fingers, 3 edges: reject first fingers below quality_threshold in closed form before the elimination (same draws rejected, same grasp; false only to compare)
   redraw_closed_first: true             # re-draw the n-1 fingers when they are force closure on their own (the thesis draws them 'not in force-closure'; any nth finger would do)
   alpha: 0.9                            # after drawing n-1 fingers: with probability alpha try ONE nth finger, otherwise up to nmax (5.2.2), [0, 1]

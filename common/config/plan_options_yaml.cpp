@@ -68,6 +68,8 @@ void planner_fields(Visitor& v, Config& c) {
   hull.number("tolerance", p.hull.tolerance, non_negative);
   hull.finish();
   v.number("quality_threshold", p.quality_threshold, non_negative);
+  v.number("quality_quantile", p.quality_quantile, NumberRange::between(0.0, false, 1.0, true));
+  v.integer("quantile_samples", p.quantile_samples, 1);
   v.boolean("closed_form_quality", p.closed_form_quality);
   v.boolean("redraw_closed_first", p.redraw_closed_first);
   v.number("alpha", p.alpha, NumberRange::between(0.0, false, 1.0, false));

@@ -40,6 +40,9 @@ void check_grasp_planner_options(const GraspPlannerOptions& o) {
   if (o.fingers < 4) fail("fingers", o.fingers, "must be >= 4");
   if (!(o.quality_threshold >= 0.0) || !std::isfinite(o.quality_threshold))
     fail("quality_threshold", o.quality_threshold, "must be finite and >= 0");
+  if (!(o.quality_quantile >= 0.0 && o.quality_quantile < 1.0))
+    fail("quality_quantile", o.quality_quantile, "must be in [0, 1)");
+  if (o.quantile_samples < 1) fail("quantile_samples", o.quantile_samples, "must be >= 1");
   if (!(o.alpha >= 0.0 && o.alpha <= 1.0)) fail("alpha", o.alpha, "must be in [0, 1]");
   if (o.nmax < 0) fail("nmax", o.nmax, "must be >= 0");
   if (o.best_of < 1) fail("best_of", o.best_of, "must be >= 1");
@@ -163,22 +166,6 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
   double best_quality = -std::numeric_limits<double>::infinity();
   bool done = false;
   bool out_of_time = false;
-  // One test object for the whole search: reset() per draw reuses its buffers.
-  const bool need_bases = o.method == ForceClosureMethod::kNew || o.quality_threshold > 0.0 || o.redraw_closed_first;
-  NewForceClosureOptions test_options = o.new_test;
-  if (o.method == ForceClosureMethod::kClassic) test_options.best_basis_only = true;  // quality(L) only
-  NewForceClosureTest test(test_options);
-  const bool closure_first = o.method == ForceClosureMethod::kClassic || !o.new_test.best_basis_only;
-  // Three first fingers, three edges, a threshold on the normalised volume: the closed form
-  // rejects most draws below it without the elimination. It is exact up to rounding; draws
-  // within the margin of the threshold go on to the elimination, which decides them as before.
-  const ThreeFingerVolumes* closed_form =
-      o.closed_form_quality && n == 4 && m == 3 && o.quality_threshold > 0.0 &&
-              test_options.basis.measure == BasisQuality::kNormalisedVolume
-          ? candidates.three_finger_volumes()
-          : nullptr;
-  const double closed_form_below = o.quality_threshold * (1.0 - 1e-9);
-
   auto spaced = [&](int candidate, int upto) {
     for (int k = 0; k < upto; ++k) {
       const int other = first[static_cast<std::size_t>(k)];
@@ -192,6 +179,60 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
     if (o.time_budget_ms > 0.0 && ms_since(start) > o.time_budget_ms) out_of_time = true;
     return out_of_time;
   };
+
+  const bool quality_by_volume = o.new_test.basis.measure == BasisQuality::kNormalisedVolume;
+  const ThreeFingerVolumes* volumes = n == 4 && m == 3 && quality_by_volume ? candidates.three_finger_volumes() : nullptr;
+  // quality(L) of the drawn n-1 fingers (in first); `scratch` for the elimination when the
+  // closed form does not apply (other n or m, eq. 4.29, or a cone too narrow for it).
+  auto first_quality = [&](NewForceClosureTest& scratch) {
+    const double closed = volumes != nullptr ? volumes->max_volume(first[0], first[1], first[2]) : HUGE_VAL;
+    if (std::isfinite(closed)) return closed;
+    for (int k = 0; k < n - 1; ++k) first_w.middleCols(k * m, m) = edge_w.middleCols(first[static_cast<std::size_t>(k)] * m, m);
+    scratch.reset(first_w);
+    return scratch.has_bases() ? scratch.quality() : 0.0;
+  };
+  // The threshold chosen per object (5.2.1 picks Th0 < ... < Th4 empirically): a quantile of
+  // quality(L) over draws of the first fingers made as the search makes them, from a stream of
+  // their own so that the search's draws are those of the same seed without it.
+  double threshold = o.quality_threshold;
+  if (o.quality_quantile > 0.0) {
+    NewForceClosureOptions sample_options = o.new_test;
+    sample_options.best_basis_only = true;  // quality(L) only
+    NewForceClosureTest sampler(sample_options);
+    GraspRandom sample_rng(o.seed ^ 0x5851f42d4c957f2dULL);
+    std::vector<double> qualities;
+    qualities.reserve(static_cast<std::size_t>(o.quantile_samples));
+    for (std::int64_t attempt = 0; attempt < 20 * static_cast<std::int64_t>(o.quantile_samples) &&
+                                   static_cast<int>(qualities.size()) < o.quantile_samples;
+         ++attempt) {
+      bool ok = true;
+      for (int k = 0; k < n - 1 && ok; ++k) {
+        const int c = draw(sample_rng, k);
+        ok = spaced(c, k);
+        first[static_cast<std::size_t>(k)] = c;
+        first_points.row(k) = positions.row(c);
+      }
+      if (ok && non_aligned(first_points, o.alignment_tolerance)) qualities.push_back(first_quality(sampler));
+    }
+    if (!qualities.empty()) {
+      const auto at = qualities.begin() +
+                      static_cast<std::ptrdiff_t>(o.quality_quantile * static_cast<double>(qualities.size() - 1));
+      std::nth_element(qualities.begin(), at, qualities.end());
+      threshold = std::max(threshold, *at);
+    }
+  }
+  r.quality_threshold = threshold;
+  // One test object for the whole search: reset() per draw reuses its buffers.
+  const bool need_bases = o.method == ForceClosureMethod::kNew || threshold > 0.0 || o.redraw_closed_first;
+  NewForceClosureOptions test_options = o.new_test;
+  if (o.method == ForceClosureMethod::kClassic) test_options.best_basis_only = true;  // quality(L) only
+  NewForceClosureTest test(test_options);
+  const bool closure_first = o.method == ForceClosureMethod::kClassic || !o.new_test.best_basis_only;
+  // Three first fingers, three edges, a threshold on the normalised volume: the closed form
+  // rejects most draws below it without the elimination. It is exact up to rounding; draws
+  // within the margin of the threshold go on to the elimination, which decides them as before.
+  const ThreeFingerVolumes* closed_form = o.closed_form_quality && threshold > 0.0 ? volumes : nullptr;
+  const double closed_form_below = threshold * (1.0 - 1e-9);
 
   // The clock is read every 64 draws (a rejected draw costs ~1 us, the read a few percent of that).
   while (!done && r.first_draws < o.max_first_draws && r.nth_tests < o.max_nth_tests &&
@@ -220,12 +261,12 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
     // a threshold and the force-closure check of the first fingers. Below the threshold reset
     // stops as soon as a bound decides it (the same for both methods).
     if (need_bases) {
-      test.reset(first_w, o.quality_threshold);
+      test.reset(first_w, threshold);
       if (test.below_min_quality()) {
         ++r.rejected_threshold;
         continue;
       }
-      if (!test.has_bases() || test.quality() < o.quality_threshold) {
+      if (!test.has_bases() || test.quality() < threshold) {
         ++(!test.has_bases() ? r.rejected_geometry : r.rejected_threshold);
         continue;
       }

@@ -29,6 +29,8 @@ struct GraspPlannerOptions {
   NewForceClosureOptions new_test;              ///< nth-finger wrenches, bases, tolerance (kNew)
   HullForceClosureOptions hull;                 ///< tolerances of the classic test and of the reported quality
   double quality_threshold = 0.0;               ///< Th: re-draw the n-1 fingers while their quality(L) (new_test.basis.measure) is below (0: no constraint, Th0)
+  double quality_quantile = 0.75;               ///< in [0, 1): also re-draw the n-1 fingers below this quantile of quality(L) over quantile_samples draws of them (spaced, non-aligned; their own random stream), the thesis' threshold chosen per object (5.2.1; 0.9 ~ Th4, its best on the sphere, 5.2.2); the larger of that and quality_threshold applies; 0: off (algorithm 4.4 as printed). 0.75 (~Th3): on the six workshop tools the mean Ferrari-Canny quality over 30 seeds rose by 10-50 % against 0, where 0.9 lost 4-7 % on two of them
+  int quantile_samples = 200;                   ///< draws of the n-1 fingers sampled for quality_quantile (>= 1)
   bool closed_form_quality = true;              ///< 4 fingers, 3 edges, normalised volume: reject first fingers below quality_threshold by the closed form (ThreeFingerVolumes, ~250 flops) before the elimination; the same draws are rejected, so the same grasp is found (false: the elimination decides every draw, to compare)
   bool redraw_closed_first = true;              ///< re-draw the n-1 fingers when their own wrenches are already force closure (5.2.1 and 5.2.2 draw first fingers "not in force-closure"): any nth finger would do, so the new test accepts every one and brings no quality (about a third of the draws on the sphere); both methods use the same check
 
@@ -73,6 +75,7 @@ struct GraspPlanResult {
   ForceClosureCertificate certificate;          ///< prop. 21 proof (finger ids index `contacts`)
   double ferrari_canny = 0.0;                   ///< largest-ball quality of all n m primitive wrenches (NaN when not computed)
   double basis_quality = 0.0;                   ///< quality(L) of the first n-1 fingers (new_test.basis.measure)
+  double quality_threshold = 0.0;               ///< the threshold the search applied: quality_threshold, or the quality_quantile's value when larger
   // Diagnostics.
   std::int64_t first_draws = 0;          ///< n-1 finger sets drawn (including rejected ones)
   std::int64_t rejected_geometry = 0;    ///< draws rejected for spacing or alignment
@@ -86,7 +89,8 @@ struct GraspPlanResult {
 /// Plans an n-finger force-closure grasp on candidate contact points (e.g. the vertices of the
 /// handle part with their outward normals), by the randomised search of thesis 4.4 / 4.5.2 / 5.2.2:
 ///  1. draw n-1 distinct candidates uniformly, spaced by min_spacing and non-aligned;
-///  2. enumerate their rank-6 wrench bases; re-draw while quality(L) < quality_threshold, and
+///  2. enumerate their rank-6 wrench bases; re-draw while quality(L) < quality_threshold (or the
+///     quality_quantile of sampled draws, when larger), and
 ///     (redraw_closed_first) while the n-1 fingers are force closure on their own, as the
 ///     thesis' experiments draw them;
 ///  3. with probability alpha test one random nth finger, otherwise up to nmax of them;

@@ -64,6 +64,12 @@ const char* status_text(const PlanObjectResult& r) {
   return "NO_GRASP";
 }
 
+std::string number_text(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
 double number(const CommandLine& cmd, const std::string& name) {
   const double x = cmd.number_option(name);
   if (!std::isfinite(x)) throw UsageError(name + " must be finite, got " + cmd.option(name));
@@ -75,7 +81,7 @@ double number(const CommandLine& cmd, const std::string& name) {
 int run_plan(const std::vector<std::string>& args) {
   CommandLine cmd(
       "gbc plan FILE [--fingers N] [--mu M] [--edges K] [--hand HAND.yaml] [--seed S] [--model MODEL.yml] "
-      "[--json OUT.json] [--units m|mm|auto] [--budget-ms T] [--best-of K] [--spacing D] [segmentation options]",
+      "[--json OUT.json] [--units m|mm|auto] [--budget-ms T] [--best-of K] [--quality-quantile Q] [--spacing D] [segmentation options]",
       "Grasps an unseen object on its handle in one process: loads and cleans the mesh, segments it "
       "(Chen & Georganas), fits a superquadric to every part, picks the handle with the classifier's "
       "tournament, plans an n-finger force-closure grasp on the handle's vertices with their outward "
@@ -103,6 +109,10 @@ int run_plan(const std::vector<std::string>& args) {
   cmd.add_option("--seed", "S", "random seed of the search (same seed, same grasp)", std::to_string(defaults.seed));
   cmd.add_option("--budget-ms", "T", "wall-clock budget of the search (per hand placement with --hand)", "2000");
   cmd.add_option("--best-of", "K", "1: the first force-closure grasp; K > 1: the best of the first K by Ferrari-Canny", "1");
+  cmd.add_option("--quality-quantile", "Q",
+                 "in [0, 1): re-draw the first n-1 fingers while their basis quality is below this quantile of "
+                 "sampled draws (the thesis' per-object threshold, 0.9 ~ Th4); 0: no threshold",
+                 number_text(defaults.quality_quantile));
   cmd.add_option("--spacing", "D", "minimum distance between fingertips, in the input's units (with --hand: at least its finger width)", "0");
   cmd.add_option("--torque-length", "L|auto",
                  "torques divided by L (input units) so wrenches and quality are dimensionless; auto: the "
@@ -140,6 +150,7 @@ int run_plan(const std::vector<std::string>& args) {
   options.planner.wrenches.edges = static_cast<int>(edges);
   options.planner.seed = static_cast<std::uint64_t>(seed);
   options.planner.best_of = static_cast<int>(best_of);
+  options.planner.quality_quantile = number(cmd, "--quality-quantile");
   options.planner.time_budget_ms = number(cmd, "--budget-ms");
   const double spacing = number(cmd, "--spacing");
   if (options.planner.wrenches.mu <= 0) throw UsageError("--mu must be > 0, got " + cmd.option("--mu"));
@@ -244,8 +255,9 @@ int run_plan(const std::vector<std::string>& args) {
       std::printf("%6zu  %-34s %-26s %d\n", i, vtext(c.position() * out_scale).c_str(),
                   vtext(c.normal(), "%.3f").c_str(), c.part());
     }
-    std::printf("quality: Ferrari-Canny %.6g (torque length %.4g %s), basis quality of the first n-1 fingers %.6g\n",
-                r.grasp.ferrari_canny, w.torque_length * out_scale, unit.c_str(), r.grasp.basis_quality);
+    std::printf("quality: Ferrari-Canny %.6g (torque length %.4g %s), basis quality of the first n-1 fingers %.6g (threshold %.6g)\n",
+                r.grasp.ferrari_canny, w.torque_length * out_scale, unit.c_str(), r.grasp.basis_quality,
+                r.grasp.quality_threshold);
     if (r.grasp.has_certificate) {
       const ForceClosureCertificate& cert = r.grasp.certificate;
       std::cout << "certificate: gamma " << wrench_id_text(cert.gamma) << " = B beta, B = [";

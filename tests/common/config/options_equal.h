@@ -85,6 +85,8 @@ inline void expect_equal(const GraspPlannerOptions& a, const GraspPlannerOptions
   EXPECT_EQ(a.hull.rank_tolerance, b.hull.rank_tolerance);
   EXPECT_EQ(a.hull.tolerance, b.hull.tolerance);
   EXPECT_EQ(a.quality_threshold, b.quality_threshold);
+  EXPECT_EQ(a.quality_quantile, b.quality_quantile);
+  EXPECT_EQ(a.quantile_samples, b.quantile_samples);
   EXPECT_EQ(a.closed_form_quality, b.closed_form_quality);
   EXPECT_EQ(a.redraw_closed_first, b.redraw_closed_first);
   EXPECT_EQ(a.alpha, b.alpha);

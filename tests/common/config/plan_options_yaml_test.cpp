@@ -49,6 +49,8 @@ new_test:
   basis: {min_hadamard_ratio: 1e-4, max_bases: 10, measure: simplex_volume}
 hull: {rank_tolerance: 1e-8, tolerance: 1e-7}
 quality_threshold: 0.01
+quality_quantile: 0.75
+quantile_samples: 50
 closed_form_quality: false
 redraw_closed_first: false
 alpha: 0.5
@@ -83,6 +85,8 @@ check: {min_hadamard_ratio: 1e-8, negativity: 1e-7, coefficient_tolerance: 1e-5}
   p.hull.rank_tolerance = 1e-8;
   p.hull.tolerance = 1e-7;
   p.quality_threshold = 0.01;
+  p.quality_quantile = 0.75;
+  p.quantile_samples = 50;
   p.closed_form_quality = false;
   p.redraw_closed_first = false;
   p.alpha = 0.5;

@@ -389,6 +389,7 @@ Runs run_planner(const Object& o, const Variant& v, double threshold, double alp
     p.new_test.basis.max_bases = v.max_bases;
     p.new_test.nth_wrenches = v.nth;
     p.quality_threshold = threshold;
+    p.quality_quantile = 0.0;  // the tables' thresholds, nothing else
     p.alpha = alpha;
     p.seed = seed + static_cast<std::uint64_t>(run);
     p.compute_quality = false;
@@ -444,6 +445,7 @@ double probe_draws_ms(const Object& o, double threshold, std::int64_t draws, int
     p.new_test.tolerance = 1e300;
     p.closed_form_quality = closed_form;
     p.quality_threshold = threshold;
+    p.quality_quantile = 0.0;
     p.alpha = 1.0;
     p.seed = seed + static_cast<std::uint64_t>(run);
     p.compute_quality = false;

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "grasp/force_closure_certificate.h"
+#include "grasp/grasp_candidates.h"
 #include "grasp/grasp_random.h"
 #include "grasp/hull_force_closure.h"
 #include "mesh/mass_properties.h"
@@ -136,6 +138,7 @@ TEST(GraspPlannerTest, ClosedFormQualityRejectsTheDrawsTheEliminationRejects) {
           o.wrenches.torque_length = c.length;
           o.method = method;
           o.quality_threshold = threshold;
+          o.quality_quantile = 0.0;
           o.alpha = 1.0;
           o.seed = seed;
           o.max_first_draws = 20000;  // the mug handle has few locations above 0.3
@@ -157,6 +160,99 @@ TEST(GraspPlannerTest, ClosedFormQualityRejectsTheDrawsTheEliminationRejects) {
       }
     }
   }
+}
+
+// quality_quantile picks the threshold from the object, as 5.2.1 picks Th4: the chosen value
+// leaves about that share of random non-aligned first fingers below it, the search then applies
+// it exactly as an explicit quality_threshold (its own draws are untouched by the sampling), and
+// a larger explicit threshold wins.
+TEST(GraspPlannerTest, QualityQuantileIsTheThresholdBelowThatShareOfDraws) {
+  const Candidates c = sphere_candidates();
+  GraspPlannerOptions o;
+  o.wrenches.torque_length = c.length;
+  o.quality_quantile = 0.9;
+  o.seed = 3;
+  const GraspPlanResult r = plan_grasp(c.positions, c.normals, c.com, o);
+  ASSERT_EQ(r.status, GraspStatus::kForceClosure) << r.why;
+  ASSERT_GT(r.quality_threshold, 0.0);
+  EXPECT_GE(r.basis_quality, r.quality_threshold);
+  // The share of random non-aligned draws below it, by the closed form on another stream.
+  const GraspCandidates candidates(c.positions, c.normals, c.com, o.wrenches);
+  GraspRandom rng(99);
+  int drawn = 0, below = 0;
+  Eigen::MatrixXd points(3, 3);
+  while (drawn < 20000) {
+    int f[3];
+    for (int& x : f) x = static_cast<int>(rng.index(static_cast<std::uint64_t>(candidates.size())));
+    if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) continue;
+    for (int k = 0; k < 3; ++k) points.row(k) = c.positions.row(f[k]);
+    if (!non_aligned(points, o.alignment_tolerance)) continue;
+    ++drawn;
+    below += candidates.three_finger_volumes()->max_volume(f[0], f[1], f[2]) < r.quality_threshold;
+  }
+  const double share = static_cast<double>(below) / drawn;
+  std::printf("0.9 quantile of 200 sampled draws: %.4f; %.1f %% of 20000 other draws below it\n", r.quality_threshold,
+              100 * share);
+  EXPECT_GT(share, 0.8);
+  EXPECT_LT(share, 0.97);
+  // The same search as with that threshold given explicitly.
+  GraspPlannerOptions fixed = o;
+  fixed.quality_quantile = 0.0;
+  fixed.quality_threshold = r.quality_threshold;
+  const GraspPlanResult same = plan_grasp(c.positions, c.normals, c.com, fixed);
+  EXPECT_EQ(same.candidate_indices, r.candidate_indices);
+  EXPECT_EQ(same.first_draws, r.first_draws);
+  EXPECT_EQ(same.quality_threshold, r.quality_threshold);
+  // A larger explicit threshold wins; 0 leaves the explicit one.
+  GraspPlannerOptions stricter = o;
+  stricter.quality_threshold = 1.5 * r.quality_threshold;
+  EXPECT_EQ(plan_grasp(c.positions, c.normals, c.com, stricter).quality_threshold, stricter.quality_threshold);
+  GraspPlannerOptions off = o;
+  off.quality_quantile = 0.0;
+  EXPECT_EQ(plan_grasp(c.positions, c.normals, c.com, off).quality_threshold, 0.0);
+}
+
+// Without the closed form (four cone edges; eq. 4.29's measure) the quantile comes from the
+// elimination, in the same measure as the search.
+TEST(GraspPlannerTest, QualityQuantileWorksForEveryMeasureAndEdgeCount) {
+  const Candidates c = sphere_candidates();
+  for (const int edges : {3, 4}) {
+    for (const BasisQuality measure : {BasisQuality::kNormalisedVolume, BasisQuality::kSimplexVolume}) {
+      GraspPlannerOptions o;
+      o.wrenches.torque_length = c.length;
+      o.wrenches.edges = edges;
+      o.new_test.basis.measure = measure;
+      o.quality_quantile = 0.75;
+      o.quantile_samples = 100;
+      const GraspPlanResult r = plan_grasp(c.positions, c.normals, c.com, o);
+      ASSERT_EQ(r.status, GraspStatus::kForceClosure) << r.why;
+      EXPECT_GT(r.quality_threshold, 0.0) << edges;
+      EXPECT_GE(r.basis_quality, r.quality_threshold) << edges;
+    }
+  }
+}
+
+// Table 5.7: first fingers above Th4 give better grasps. On the mug's handle the mean
+// Ferrari-Canny quality over 30 seeds rises with the 0.9 quantile.
+TEST(GraspPlannerTest, QualityQuantileRaisesTheMeanGraspQuality) {
+  const Candidates c = mug_handle_candidates();
+  double plain = 0.0, thresholded = 0.0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    GraspPlannerOptions o;
+    o.wrenches.torque_length = c.length;
+    o.quality_quantile = 0.0;
+    o.seed = seed;
+    const GraspPlanResult a = plan_grasp(c.positions, c.normals, c.com, o);
+    o.quality_quantile = 0.9;
+    const GraspPlanResult b = plan_grasp(c.positions, c.normals, c.com, o);
+    ASSERT_EQ(a.status, GraspStatus::kForceClosure) << a.why;
+    ASSERT_EQ(b.status, GraspStatus::kForceClosure) << b.why;
+    plain += a.ferrari_canny;
+    thresholded += b.ferrari_canny;
+  }
+  std::printf("mean Ferrari-Canny over 30 seeds: %.5f without a threshold, %.5f at the 0.9 quantile\n", plain / 30,
+              thresholded / 30);
+  EXPECT_GT(thresholded, 1.1 * plain);
 }
 
 TEST(GraspPlannerTest, BestOfKIsAtLeastAsGoodAsTheFirst) {
