@@ -286,7 +286,7 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
       if (r.nth_tests >= o.max_nth_tests || ((r.nth_tests & 63) == 0 && time_up())) break;
       const int j = draw(rng, n - 1);  // Rand_Finger (within the nth finger's reach)
       if (!spaced(j, n - 1)) {
-        ++r.rejected_geometry;
+        ++r.rejected_nth_spacing;
         continue;
       }
       ++r.nth_tests;
@@ -359,9 +359,11 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
 
   if (!have_best) {
     std::ostringstream why;
-    why << "no force-closure grasp within the budget (" << r.first_draws << " draws of "
-        << n - 1 << " fingers, " << r.nth_tests << " nth-finger tests, " << r.elapsed_ms
-        << " ms" << (out_of_time ? ", time budget reached" : "") << ")";
+    why << "no force-closure grasp within the budget (" << r.first_draws << " draws of " << n - 1
+        << " fingers: " << r.rejected_geometry << " too close or aligned, " << r.rejected_threshold
+        << " below the quality threshold " << threshold << ", " << r.rejected_closed << " closed on their own; "
+        << r.nth_tests << " nth-finger tests, " << r.rejected_nth_spacing << " nth fingers too close to the others, "
+        << r.elapsed_ms << " ms" << (out_of_time ? ", time budget reached" : "") << ")";
     return no_grasp(r, NoGraspReason::kBudgetExhausted, why.str());
   }
   r.status = GraspStatus::kForceClosure;

@@ -82,6 +82,7 @@ struct GraspPlanResult {
   std::int64_t rejected_threshold = 0;   ///< draws rejected by the quality threshold
   std::int64_t rejected_closed = 0;      ///< draws re-drawn because the n-1 fingers were force closure already (redraw_closed_first)
   std::int64_t nth_tests = 0;            ///< force-closure tests of an nth finger
+  std::int64_t rejected_nth_spacing = 0; ///< nth-finger candidates not tested: the same point as, or within min_spacing of, a first finger
   int grasps_found = 0;                  ///< force-closure grasps seen (<= best_of)
   double elapsed_ms = 0.0;               ///< wall-clock time of the search
 };

@@ -382,6 +382,35 @@ TEST(GraspPlannerTest, ExhaustedBudgetIsAStatus) {
       << to_string(r.reason);
 }
 
+// A search that ends empty-handed says where its draws went. A hand whose last finger only
+// reaches points beside the others' (here: min_spacing wider than the last finger's patch)
+// tests no nth finger at all, and the message says so.
+TEST(GraspPlannerTest, ExhaustedBudgetSaysWhereTheDrawsWent) {
+  const Candidates c = sphere_candidates();
+  GraspPlannerOptions o;
+  o.wrenches.torque_length = c.length;
+  o.min_spacing = 0.02;
+  o.max_first_draws = 5000;
+  o.time_budget_ms = 0.0;
+  o.finger_candidates.assign(4, {});
+  for (int i = 0; i < static_cast<int>(c.positions.rows()); ++i) o.finger_candidates[0].push_back(i);
+  o.finger_candidates[1] = o.finger_candidates[0];
+  o.finger_candidates[2] = o.finger_candidates[0];
+  // The last finger reaches two points by the north pole only, and the first finger always
+  // touches a third point a few millimetres from both: no nth finger is ever 2 cm from it.
+  o.finger_candidates[3] = {0, 1};
+  o.finger_candidates[0] = {2};
+  ASSERT_LT((c.positions.row(2) - c.positions.row(0)).norm(), 0.02);
+  ASSERT_LT((c.positions.row(2) - c.positions.row(1)).norm(), 0.02);
+  const GraspPlanResult r = plan_grasp(c.positions, c.normals, c.com, o);
+  ASSERT_EQ(r.reason, NoGraspReason::kBudgetExhausted) << r.why;
+  EXPECT_EQ(r.nth_tests, 0);
+  EXPECT_GT(r.rejected_nth_spacing, 0);
+  EXPECT_NE(r.why.find("5000 draws of 3 fingers:"), std::string::npos) << r.why;
+  EXPECT_NE(r.why.find("nth fingers too close to the others"), std::string::npos) << r.why;
+  EXPECT_NE(r.why.find("below the quality threshold"), std::string::npos) << r.why;
+}
+
 TEST(GraspPlannerTest, InvalidInputThrowsNamingTheValue) {
   const Candidates c = sphere_candidates();
   GraspPlannerOptions o;
