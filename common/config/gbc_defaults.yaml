@@ -92,6 +92,7 @@ planner:                                # HandlePlanOptions (common/pipeline/pla
   hand: ""                              # hand model YAML (deploy/hands/dlr4.yaml, human5.yaml), relative to this file; "": free fingertips
   approach_directions: 8                # with a hand: azimuths about the handle's axis tried (each also turned over), >= 1
   min_reachable: 3                      # with a hand: a placement is planned only if every finger reaches at least this many candidates, >= 1
+  surface_samples: 1000                 # points spread over the handle's faces join its vertices as candidates, about sqrt(area / this) apart, only on faces larger than that squared (CAD meshes have vertices only where the surface bends), >= 0; 0: vertices only
   check:                                # CertificateCheckOptions (common/grasp/force_closure_certificate.h): the final verify_certificate
     min_hadamard_ratio: 1e-09           # |det B| / prod |b_i| must exceed this (rank 6, not ill-conditioned), >= 0
     negativity: 1e-09                   # every beta_i < -negativity x max |beta_i|, >= 0

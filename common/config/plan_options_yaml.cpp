@@ -85,6 +85,7 @@ void planner_fields(Visitor& v, Config& c) {
   v.path("hand", c.hand_path);
   v.integer("approach_directions", c.options.approach_directions, 1);
   v.integer("min_reachable", c.options.min_reachable, 1);
+  v.integer("surface_samples", c.options.surface_samples, 0);
   auto check = v.child("check");
   check.number("min_hadamard_ratio", c.options.check.min_hadamard_ratio, non_negative);
   check.number("negativity", c.options.check.negativity, non_negative);

@@ -38,6 +38,7 @@ struct PlannerConfig {
 ///   hand: ""                                               # path to a hand YAML (deploy/hands/)
 ///   approach_directions: 8
 ///   min_reachable: 3
+///   surface_samples: 1000                                  # points spread over the handle's faces (0: vertices only)
 ///   check: {min_hadamard_ratio: 1e-09, negativity: 1e-09, coefficient_tolerance: 1e-06}
 ///
 /// nth_wrenches is normal | edges | normal_and_edges (NthFingerWrenches); measure is

@@ -5,6 +5,7 @@ target_sources(gbc_common PRIVATE
   box_tree.cpp
   triangle_box_tree.cpp
   hidden_faces.cpp
+  face_samples.cpp
   mesh_topology.cpp
   vertex_normals.cpp
   clean_mesh.cpp

@@ -130,8 +130,16 @@ class ComponentBoxes {
 };
 
 // The whole test; faces only when test_faces, vertices only those in query (every one when null).
+// Points on faces to test besides (or instead of) the vertices: their flags go to `hidden`.
+struct PointQuery {
+  const Eigen::Ref<const Eigen::MatrixXd>* points = nullptr;
+  const std::vector<int>* faces = nullptr;
+  std::vector<bool>* hidden = nullptr;
+};
+
 HiddenFaces run_hidden(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const Eigen::Ref<const Eigen::MatrixXi>& faces,
-                       const HiddenFacesOptions& options, bool test_faces, const std::vector<int>* query) {
+                       const HiddenFacesOptions& options, bool test_faces, const std::vector<int>* query,
+                       const PointQuery* point_query = nullptr) {
   if (options.rays < 1 || options.rays % 2 == 0) {
     throw std::invalid_argument("hidden_faces: rays must be odd and >= 1, got " + std::to_string(options.rays));
   }
@@ -149,6 +157,7 @@ HiddenFaces run_hidden(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const 
   out.hidden_vertex.assign(static_cast<size_t>(vertices.rows()), false);
 
   // Components and which of them enclose a volume.
+  if (point_query) point_query->hidden->assign(point_query->faces->size(), false);
   const MeshTopology topology = analyze_topology(faces, static_cast<int>(vertices.rows()));
   out.components = topology.components;
   if (out.components < 2) return out;
@@ -229,6 +238,13 @@ HiddenFaces run_hidden(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const 
       ++out.hidden_vertex_count;
     }
   };
+  if (point_query) {
+    for (std::size_t i = 0; i < point_query->faces->size(); ++i) {
+      const Eigen::Vector3d p = point_query->points->row(static_cast<Eigen::Index>(i)).transpose();
+      (*point_query->hidden)[i] = inside_other(p, face_component((*point_query->faces)[i]));
+    }
+    return out;
+  }
   if (query) {
     for (int v : *query) test_vertex(v);
   } else {
@@ -257,6 +273,26 @@ std::vector<bool> hidden_vertices(const Eigen::Ref<const Eigen::MatrixXd>& verti
   std::vector<bool> out(query.size());
   for (size_t i = 0; i < query.size(); ++i) out[i] = h.hidden_vertex[static_cast<size_t>(query[i])];
   return out;
+}
+
+std::vector<bool> hidden_points(const Eigen::Ref<const Eigen::MatrixXd>& vertices,
+                                const Eigen::Ref<const Eigen::MatrixXi>& faces, const Eigen::Ref<const Eigen::MatrixXd>& points,
+                                const std::vector<int>& point_faces, const HiddenFacesOptions& options) {
+  if (points.cols() != 3 || points.rows() != static_cast<Eigen::Index>(point_faces.size())) {
+    throw std::invalid_argument("hidden_points: expected #P x 3 points and #P faces, got " + std::to_string(points.rows()) +
+                                " x " + std::to_string(points.cols()) + " and " + std::to_string(point_faces.size()));
+  }
+  for (int f : point_faces) {
+    if (f < 0 || f >= faces.rows()) {
+      throw std::invalid_argument("hidden_points: face " + std::to_string(f) + " is outside [0, " +
+                                  std::to_string(faces.rows()) + ")");
+    }
+  }
+  std::vector<bool> hidden;
+  const PointQuery query{&points, &point_faces, &hidden};
+  const std::vector<int> no_vertices;
+  run_hidden(vertices, faces, options, false, &no_vertices, &query);
+  return hidden;
 }
 
 }  // namespace gbc

@@ -43,4 +43,13 @@ std::vector<bool> hidden_vertices(const Eigen::Ref<const Eigen::MatrixXd>& verti
                                   const Eigen::Ref<const Eigen::MatrixXi>& faces, const std::vector<int>& query,
                                   const HiddenFacesOptions& options = {});
 
+/// The same test for points on faces (e.g. sample_faces'): which lie inside the volume of a
+/// closed component other than their face's.
+/// @param points #P x 3, in the vertices' unit.  @param point_faces #P faces, in [0, #F).
+/// @returns one flag per point.
+/// @throws std::invalid_argument as hidden_faces, or on mismatched sizes or a face out of range.
+std::vector<bool> hidden_points(const Eigen::Ref<const Eigen::MatrixXd>& vertices,
+                                const Eigen::Ref<const Eigen::MatrixXi>& faces, const Eigen::Ref<const Eigen::MatrixXd>& points,
+                                const std::vector<int>& point_faces, const HiddenFacesOptions& options = {});
+
 }  // namespace gbc

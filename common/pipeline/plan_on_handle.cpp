@@ -1,10 +1,13 @@
 #include "pipeline/plan_on_handle.h"
 
+#include <Eigen/Geometry>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 #include <utility>
 
 #include "grasp/grasp_candidates.h"
+#include "mesh/face_samples.h"
 #include "mesh/hidden_faces.h"
 #include "mesh/mass_properties.h"
 
@@ -26,6 +29,10 @@ void check_plan_inputs(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const 
                        const Eigen::Ref<const Eigen::MatrixXd>& normals, const HandlePlanOptions& options) {
   check_grasp_planner_options(options.planner);
   if (options.hand) check_hand_model(*options.hand);
+  if (options.surface_samples < 0) {
+    throw std::invalid_argument("HandlePlanOptions: surface_samples must be >= 0, got " +
+                                std::to_string(options.surface_samples));
+  }
   if (vertices.cols() != 3) throw std::invalid_argument("plan_object: vertices must be #V x 3");
   if (faces.cols() != 3) throw std::invalid_argument("plan_object: faces must be #F x 3");
   if (normals.rows() != vertices.rows() || normals.cols() != 3) {
@@ -50,14 +57,19 @@ HandlePlan plan_on_handle(const Eigen::Ref<const Eigen::MatrixXd>& vertices,
   planner.part = handle;
   t = Clock::now();  // planning: candidates (with the hidden-surface test), search, quality
 
-  // Candidates: the handle's vertices with a usable outward normal, not hidden inside another body.
+  // Candidates: the handle's vertices with a usable outward normal, then points sampled on its
+  // faces, none hidden inside another body.
+  std::vector<Eigen::Vector3d> sample_points, sample_normals;
+  std::vector<int> sample_faces_of;
   if (handle >= 0) {
     std::vector<int> usable;
+    std::vector<char> in_handle(static_cast<size_t>(vertices.rows()), 0);
     for (int v : handle_vertices) {
       if (v < 0 || v >= vertices.rows()) {
         throw std::invalid_argument("plan_on_handle: handle vertex " + std::to_string(v) + " is outside [0, " +
                                     std::to_string(vertices.rows()) + ")");
       }
+      in_handle[static_cast<size_t>(v)] = 1;
       const Eigen::Vector3d n = normals.row(v).transpose();
       if (n.allFinite() && n.norm() > 1e-12 && vertices.row(v).allFinite()) usable.push_back(v);
     }
@@ -69,16 +81,73 @@ HandlePlan plan_on_handle(const Eigen::Ref<const Eigen::MatrixXd>& vertices,
         out.candidate_vertices.push_back(usable[k]);
       }
     }
+    out.vertex_candidates = static_cast<int>(out.candidate_vertices.size());
+    if (options.surface_samples > 0) {
+      std::vector<int> handle_faces;
+      double area = 0.0;
+      for (Eigen::Index f = 0; f < faces.rows(); ++f) {
+        bool inside = true;
+        for (int k = 0; k < 3; ++k) {
+          const int v = faces(f, k);
+          inside = inside && v >= 0 && v < vertices.rows() && in_handle[static_cast<size_t>(v)];
+        }
+        if (!inside) continue;
+        handle_faces.push_back(static_cast<int>(f));
+        const Eigen::Vector3d a = vertices.row(faces(f, 0)).transpose();
+        const Eigen::Vector3d ab = vertices.row(faces(f, 1)).transpose() - a;
+        const Eigen::Vector3d ac = vertices.row(faces(f, 2)).transpose() - a;
+        area += 0.5 * ab.cross(ac).norm();
+      }
+      if (area > 0.0 && std::isfinite(area)) {
+        const FaceSamples samples =
+            sample_faces(vertices, faces, handle_faces, std::sqrt(area / options.surface_samples));
+        const std::vector<bool> hidden_sample = hidden_points(vertices, faces, samples.points, samples.faces);
+        for (size_t i = 0; i < samples.faces.size(); ++i) {
+          if (hidden_sample[i]) {
+            ++out.hidden_samples;
+            continue;
+          }
+          // The face's winding gives its normal; the corners' given normals say which side is out.
+          const int f = samples.faces[i];
+          Eigen::Vector3d n = samples.normals.row(static_cast<Eigen::Index>(i)).transpose();
+          Eigen::Vector3d corners = Eigen::Vector3d::Zero();
+          for (int k = 0; k < 3; ++k) {
+            const Eigen::Vector3d c = normals.row(faces(f, k)).transpose();
+            if (c.allFinite()) corners += c;
+          }
+          if (n.dot(corners) < 0.0) n = -n;
+          sample_points.push_back(samples.points.row(static_cast<Eigen::Index>(i)).transpose());
+          sample_normals.push_back(n);
+          sample_faces_of.push_back(f);
+          out.candidate_vertices.push_back(-1);
+        }
+      }
+    }
+    out.candidate_faces.assign(static_cast<size_t>(out.vertex_candidates), -1);
+    out.candidate_faces.insert(out.candidate_faces.end(), sample_faces_of.begin(), sample_faces_of.end());
     out.handle_axis.point = handle_model.translation();
     out.handle_axis.direction = handle_model.rotation().col(2);
   }
   const int c = static_cast<int>(out.candidate_vertices.size());
-  report(options, "planning",
-         std::to_string(c) + " candidate(s) on the handle" +
-             (out.hidden_vertices > 0 ? " (" + std::to_string(out.hidden_vertices) + " hidden inside another body)"
-                                      : std::string()) +
-             ", " + std::to_string(planner.fingers) + " fingers" +
-             (options.hand ? ", hand '" + options.hand->name + "'" : std::string()));
+  {
+    const int hidden = out.hidden_vertices + out.hidden_samples;
+    report(options, "planning",
+           std::to_string(c) + " candidate(s) on the handle (" + std::to_string(out.vertex_candidates) + " vertices, " +
+               std::to_string(c - out.vertex_candidates) + " points on its faces" +
+               (hidden > 0 ? "; " + std::to_string(hidden) + " hidden inside another body" : std::string()) + ")" +
+               ", " + std::to_string(planner.fingers) + " fingers" +
+               (options.hand ? ", hand '" + options.hand->name + "'" : std::string()));
+  }
+  out.candidate_positions.resize(c, 3);
+  out.candidate_normals.resize(c, 3);
+  for (int i = 0; i < out.vertex_candidates; ++i) {
+    out.candidate_positions.row(i) = vertices.row(out.candidate_vertices[static_cast<size_t>(i)]);
+    out.candidate_normals.row(i) = normals.row(out.candidate_vertices[static_cast<size_t>(i)]);
+  }
+  for (int i = out.vertex_candidates; i < c; ++i) {
+    out.candidate_positions.row(i) = sample_points[static_cast<size_t>(i - out.vertex_candidates)].transpose();
+    out.candidate_normals.row(i) = sample_normals[static_cast<size_t>(i - out.vertex_candidates)].transpose();
+  }
   out.used_hand = options.hand.has_value();
   const int fingers = options.hand ? static_cast<int>(options.hand->fingers.size()) : planner.fingers;
   if (handle < 0) {
@@ -88,16 +157,13 @@ HandlePlan plan_on_handle(const Eigen::Ref<const Eigen::MatrixXd>& vertices,
     out.grasp.reason = NoGraspReason::kTooFewCandidates;
     out.grasp.why = "the handle (part " + std::to_string(handle) + ") has " + std::to_string(c) +
                     " candidate point(s), fewer than the " + std::to_string(fingers) + " fingers" +
-                    (out.hidden_vertices > 0
-                         ? " (" + std::to_string(out.hidden_vertices) + " more are hidden inside another body)"
+                    (out.hidden_vertices + out.hidden_samples > 0
+                         ? " (" + std::to_string(out.hidden_vertices + out.hidden_samples) +
+                               " more are hidden inside another body)"
                          : std::string());
   } else {
-    Eigen::MatrixXd positions(c, 3), candidate_normals(c, 3);
-    for (int i = 0; i < c; ++i) {
-      positions.row(i) = vertices.row(out.candidate_vertices[static_cast<size_t>(i)]);
-      candidate_normals.row(i) = normals.row(out.candidate_vertices[static_cast<size_t>(i)]);
-    }
-    const GraspCandidates candidates(positions, candidate_normals, out.center_of_mass, planner.wrenches, handle);
+    const GraspCandidates candidates(out.candidate_positions, out.candidate_normals, out.center_of_mass,
+                                     planner.wrenches, handle);
     if (options.hand) {
       HandGraspOptions hand_options;
       hand_options.planner = planner;
@@ -116,6 +182,7 @@ HandlePlan plan_on_handle(const Eigen::Ref<const Eigen::MatrixXd>& vertices,
     }
     for (int row : out.grasp.candidate_indices) {
       out.contact_vertices.push_back(row >= 0 && row < c ? out.candidate_vertices[static_cast<size_t>(row)] : -1);
+      out.contact_faces.push_back(row >= 0 && row < c ? out.candidate_faces[static_cast<size_t>(row)] : -1);
     }
   }
   out.planning_ms = ms_since(t);

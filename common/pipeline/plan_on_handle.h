@@ -21,6 +21,7 @@ struct HandlePlanOptions {
   std::optional<HandModel> hand;       ///< a hand model: plan_hand_grasp along the handle's fitted axis; none: free fingertips
   int approach_directions = 8;         ///< with a hand: HandGraspOptions::approach_directions
   int min_reachable = 3;               ///< with a hand: HandGraspOptions::min_reachable
+  int surface_samples = 1000;          ///< points spread over the handle's faces (sample_faces, about sqrt(handle area / this) apart) join its vertices as candidates: CAD meshes put vertices only where the surface bends, and a straight handle may have none between its ends; only faces larger than that spacing squared get any, so dense meshes gain few; 0: vertices only
   CertificateCheckOptions check;       ///< tolerances of the final verify_certificate
   /// Called at the start of each stage ("segmentation", "fitting", "classification", "planning",
   /// "verification") with a one-line description; may be empty. For progress reports only.
@@ -31,10 +32,16 @@ struct HandlePlanOptions {
 /// the handle) is a status in `grasp`, never an exception.
 struct HandlePlan {
   Eigen::Vector3d center_of_mass = Eigen::Vector3d::Zero();  ///< volume centroid of the whole mesh, m (torque reference)
-  std::vector<int> candidate_vertices;        ///< mesh vertex of each planner candidate row (the handle's vertices with a usable normal, not hidden)
+  Eigen::MatrixXd candidate_positions;        ///< #C x 3 planner candidates, m, object frame: the handle's vertices with a usable normal, then the points sampled on its faces, none hidden
+  Eigen::MatrixXd candidate_normals;          ///< #C x 3 their outward unit normals (a vertex's given normal; a sample's face normal)
+  std::vector<int> candidate_vertices;        ///< #C mesh vertex of each candidate row, -1 for a point sampled on a face
+  std::vector<int> candidate_faces;           ///< #C face a sampled candidate lies on, -1 for a vertex
+  int vertex_candidates = 0;                  ///< candidates that are vertices (the first rows)
   int hidden_vertices = 0;                    ///< handle vertices left out because they lie inside another closed component (hidden_faces)
+  int hidden_samples = 0;                     ///< points sampled on the handle's faces left out for the same reason
   GraspPlanResult grasp;                      ///< the plan; contacts in metres, object frame, outward normals, part = handle
-  std::vector<int> contact_vertices;          ///< mesh vertex of each contact (same order as grasp.contacts)
+  std::vector<int> contact_vertices;          ///< mesh vertex of each contact (same order as grasp.contacts), -1 for a sampled point
+  std::vector<int> contact_faces;             ///< face of each contact that is a sampled point, -1 for a vertex
   bool used_hand = false;                     ///< true when options.hand was given
   HandleAxis handle_axis;                     ///< the handle's fitted superquadric axis (centre, third rotation column)
   PalmPlacement palm;                         ///< with a hand: the placement of the grasp (or the best failed one)
@@ -49,8 +56,9 @@ struct HandlePlan {
   bool certified() const { return grasp.status == GraspStatus::kForceClosure && grasp.has_certificate && check.valid; }
 };
 
-/// Plans on the handle: candidates are the handle part's vertices with a usable outward normal
-/// that are not hidden (inside the volume of another closed component of the mesh, hidden_faces:
+/// Plans on the handle: candidates are the handle part's vertices with a usable outward normal,
+/// and points sampled on its faces (those whose three corners are handle vertices;
+/// options.surface_samples), that are not hidden (inside the volume of another closed component of the mesh, hidden_faces:
 /// a hammer handle's end inside the head, where no finger can go), wrenches are taken about the object's centre of mass (volume centroid of the whole mesh);
 /// plan_grasp, or plan_hand_grasp with options.hand and the handle model's axis; then
 /// verify_certificate. Deterministic under options.planner.seed.

@@ -108,7 +108,8 @@ nlohmann::json grasp_result_json(const gbc::msg::GraspResult& r, const GraspJson
                         {"position", vec(k.position(), out_scale)},
                         {"normal", vec(k.normal())},
                         {"part", k.part_id()},
-                        {"vertex", k.vertex_index()},
+                        {"vertex", k.vertex_index() == 0xffffffffu ? nlohmann::json(nullptr)
+                                                                   : nlohmann::json(k.vertex_index())},
                         {"cone_edges", edges}});
   }
   j["contacts"] = contacts;

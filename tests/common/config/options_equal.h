@@ -114,6 +114,7 @@ inline void expect_equal(const HandlePlanOptions& a, const HandlePlanOptions& b)
   }
   EXPECT_EQ(a.approach_directions, b.approach_directions);
   EXPECT_EQ(a.min_reachable, b.min_reachable);
+  EXPECT_EQ(a.surface_samples, b.surface_samples);
   EXPECT_EQ(a.check.min_hadamard_ratio, b.check.min_hadamard_ratio);
   EXPECT_EQ(a.check.negativity, b.check.negativity);
   EXPECT_EQ(a.check.coefficient_tolerance, b.check.coefficient_tolerance);

@@ -65,6 +65,7 @@ seed: 18446744073709551615
 compute_quality: false
 approach_directions: 4
 min_reachable: 2
+surface_samples: 300
 check: {min_hadamard_ratio: 1e-8, negativity: 1e-7, coefficient_tolerance: 1e-5}
 )"),
                                             "");
@@ -101,6 +102,7 @@ check: {min_hadamard_ratio: 1e-8, negativity: 1e-7, coefficient_tolerance: 1e-5}
   p.compute_quality = false;
   e.options.approach_directions = 4;
   e.options.min_reachable = 2;
+  e.options.surface_samples = 300;
   e.options.check.min_hadamard_ratio = 1e-8;
   e.options.check.negativity = 1e-7;
   e.options.check.coefficient_tolerance = 1e-5;
@@ -158,7 +160,8 @@ TEST(PlanOptionsYaml, UnknownKeyNamesKeySectionAndValidKeys) {
   EXPECT_EQ(part.rfind("unknown key 'part' in section planner; valid keys: fingers, wrenches, method, new_test, hull, ", 0),
             0u)
       << part;
-  EXPECT_NE(part.find("compute_quality, hand, approach_directions, min_reachable, check"), std::string::npos) << part;
+  EXPECT_NE(part.find("compute_quality, hand, approach_directions, min_reachable, surface_samples, check"), std::string::npos)
+      << part;
   EXPECT_EQ(load_error("finger_candidates: []").rfind("unknown key 'finger_candidates' in section planner;", 0), 0u);
   EXPECT_EQ(load_error("wrenches: {m: 0.5}"),
             "unknown key 'm' in section planner.wrenches; valid keys: mu, edges, torque_length");

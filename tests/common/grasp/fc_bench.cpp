@@ -146,13 +146,14 @@ bool make_tool_handle(const std::string& dir, const std::string& tool, const Han
     return false;
   }
   o.name = tool + "_handle";
-  take_rows(o, v, loaded.normals, r.candidate_vertices);
+  o.positions = r.candidate_positions;
+  o.normals = r.candidate_normals;
   o.com = r.center_of_mass;
   o.length = characteristic_length(v, o.com);
-  std::printf("%s: %d vertices (%s), handle part %d with %zu candidate vertices, characteristic length %.4f m; "
-              "gbc plan's pipeline %s in %.0f ms\n",
+  std::printf("%s: %d vertices (%s), handle part %d with %zu candidates (%d vertices, %zu points on its faces), "
+              "characteristic length %.4f m; gbc plan's pipeline %s in %.0f ms\n",
               tool.c_str(), static_cast<int>(v.rows()), to_string(loaded.report.unit), r.handle.choice.handle,
-              r.candidate_vertices.size(), o.length, r.certified() ? "certified a grasp" : "found NO certified grasp",
+              r.candidate_vertices.size(), r.vertex_candidates, r.candidate_vertices.size() - r.vertex_candidates, o.length, r.certified() ? "certified a grasp" : "found NO certified grasp",
               std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
   return true;
 }

@@ -128,6 +128,41 @@ TEST(HiddenFaces, VertexQueryAgreesWithTheFullTest) {
   }
 }
 
+// Points on faces: the face centroids of overlapping balls agree with the face test (the same
+// points), and a point is judged against the bodies other than its face's own.
+TEST(HiddenFaces, PointQueryAgreesWithTheFaceTest) {
+  const TwoSpheres t = two_spheres(0.05, Eigen::Vector3d::Zero(), 0.03, Eigen::Vector3d(0.06, 0.0, 0.0));
+  const HiddenFaces full = hidden_faces(t.vertices, t.faces);
+  const int nf = static_cast<int>(t.faces.rows());
+  Eigen::MatrixXd points(nf, 3);
+  std::vector<int> point_faces(static_cast<size_t>(nf));
+  for (int f = 0; f < nf; ++f) {
+    points.row(f) = centroid(t, f).transpose();
+    point_faces[static_cast<size_t>(f)] = f;
+  }
+  const std::vector<bool> hidden = hidden_points(t.vertices, t.faces, points, point_faces);
+  ASSERT_EQ(hidden.size(), static_cast<size_t>(nf));
+  int count = 0;
+  for (int f = 0; f < nf; ++f) {
+    EXPECT_EQ(hidden[static_cast<size_t>(f)], full.hidden[static_cast<size_t>(f)]) << "face " << f;
+    count += hidden[static_cast<size_t>(f)];
+  }
+  EXPECT_GT(count, 0);
+  // The first ball's centre, said to lie on one of its own faces: not inside another body; said
+  // to lie on a face of the second ball: inside the first.
+  const Eigen::MatrixXd centre = Eigen::RowVector3d(0.0, 0.0, 0.0);
+  EXPECT_FALSE(hidden_points(t.vertices, t.faces, centre, {0})[0]);
+  EXPECT_FALSE(hidden_points(t.vertices, t.faces, Eigen::MatrixXd(Eigen::RowVector3d(0.08, 0.0, 0.0)), {t.first_faces})[0]);
+  const Eigen::MatrixXd inside_first = Eigen::RowVector3d(0.035, 0.0, 0.0);
+  EXPECT_TRUE(hidden_points(t.vertices, t.faces, inside_first, {t.first_faces})[0]);
+  try {
+    hidden_points(t.vertices, t.faces, centre, {nf});
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(std::to_string(nf)), std::string::npos) << e.what();
+  }
+}
+
 // An assembly of many bodies (the component boxes are searched through a tree): a large ball
 // with a 5 x 5 x 5 grid of small balls, those within 0.6 of its radius from its centre inside it, the
 // others out in the open beside it. Exactly the inner small balls are hidden, every face of them.

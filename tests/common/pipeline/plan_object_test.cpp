@@ -51,10 +51,16 @@ void expect_certified_on_handle(const SyntheticObject& object, const PlanObjectR
   for (size_t i = 0; i < r.grasp.contacts.size(); ++i) {
     const Contact& c = r.grasp.contacts[i];
     EXPECT_EQ(c.part(), handle);
+    // A handle vertex, or a point sampled on a face whose corners are all handle vertices.
     const int v = r.contact_vertices[i];
-    ASSERT_GE(v, 0);
-    EXPECT_EQ(r.handle.segmentation.vertex_labels(v), handle);
-    EXPECT_LT((c.position() - object.mesh.vertices().row(v).transpose()).norm(), 1e-12);
+    const int face = i < r.contact_faces.size() ? r.contact_faces[i] : -1;
+    ASSERT_NE(v < 0, face < 0) << "contact " << i;
+    if (v >= 0) {
+      EXPECT_EQ(r.handle.segmentation.vertex_labels(v), handle);
+      EXPECT_LT((c.position() - object.mesh.vertices().row(v).transpose()).norm(), 1e-12);
+    } else {
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(r.handle.segmentation.vertex_labels(object.mesh.faces()(face, k)), handle);
+    }
     EXPECT_NEAR(c.normal().norm(), 1.0, 1e-9);
   }
   // The certificate stands on its own.

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <cmath>
+
 #include "mesh/vertex_normals.h"
 #include "shapes/uv_sphere.h"
 
@@ -34,10 +37,14 @@ TEST(PlanOnHandle, HandlePointsInsideAnotherBodyAreNotCandidates) {
   const HandlePlan plan = plan_on_handle(v, f, normals, 1, handle_vertices, Superquadric(), options);
   EXPECT_GE(plan.hidden_vertices, inside - 2);  // vertices on the intersection curve may go either way
   EXPECT_LE(plan.hidden_vertices, inside + 2);
-  EXPECT_EQ(plan.candidate_vertices.size() + static_cast<size_t>(plan.hidden_vertices), handle_vertices.size());
-  for (int c : plan.candidate_vertices) EXPECT_GT(v.row(c).norm(), 0.04 - 1e-3) << "candidate " << c << " is inside the body";
+  EXPECT_EQ(static_cast<size_t>(plan.vertex_candidates + plan.hidden_vertices), handle_vertices.size());
+  EXPECT_GT(plan.hidden_samples, 0);
+  ASSERT_EQ(plan.candidate_positions.rows(), static_cast<Eigen::Index>(plan.candidate_vertices.size()));
+  for (Eigen::Index i = 0; i < plan.candidate_positions.rows(); ++i) {
+    EXPECT_GT(plan.candidate_positions.row(i).norm(), 0.04 - 1e-3) << "candidate " << i << " is inside the body";
+  }
   ASSERT_TRUE(plan.certified()) << plan.grasp.why;
-  for (int c : plan.contact_vertices) EXPECT_GT(v.row(c).norm(), 0.04 - 1e-3) << "contact " << c;
+  for (const Contact& c : plan.grasp.contacts) EXPECT_GT(c.position().norm(), 0.04 - 1e-3);
 
   // The same handle alone: every vertex is a candidate.
   const Eigen::MatrixXd alone = handle.vertices().rowwise() + handle_centre.transpose();
@@ -46,7 +53,53 @@ TEST(PlanOnHandle, HandlePointsInsideAnotherBodyAreNotCandidates) {
   const HandlePlan lone = plan_on_handle(alone, handle.faces(), compute_vertex_normals(alone, handle.faces()), 0, all,
                                          Superquadric(), options);
   EXPECT_EQ(lone.hidden_vertices, 0);
-  EXPECT_EQ(lone.candidate_vertices.size(), all.size());
+  EXPECT_EQ(lone.hidden_samples, 0);
+  EXPECT_EQ(static_cast<size_t>(lone.vertex_candidates), all.size());
+}
+
+// A CAD handle: a 20 cm bar whose faces are long slivers from one end to the other, with
+// vertices at its ends only. Points sampled on its faces put candidates along its whole length,
+// each on its face with the face's outward normal, and the grasp may use them.
+TEST(PlanOnHandle, PointsOnLongFacesAreCandidatesBetweenFarVertices) {
+  const double half = 0.1, r = 0.015;
+  Eigen::MatrixXd v(8, 3);
+  v << -half, -r, -r, half, -r, -r, half, r, -r, -half, r, -r, -half, -r, r, half, -r, r, half, r, r, -half, r, r;
+  Eigen::MatrixXi f(12, 3);
+  f << 0, 3, 2, 0, 2, 1, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4, 2, 3, 7, 2, 7, 6, 1, 2, 6, 1, 6, 5, 0, 4, 7, 0, 7, 3;
+  const Eigen::MatrixXd normals = compute_vertex_normals(v, f);
+  const std::vector<int> all{0, 1, 2, 3, 4, 5, 6, 7};
+  HandlePlanOptions options;
+  options.planner.wrenches.torque_length = 0.1;
+  const HandlePlan plan = plan_on_handle(v, f, normals, 0, all, Superquadric(), options);
+  EXPECT_EQ(plan.vertex_candidates, 8);
+  const int samples = static_cast<int>(plan.candidate_vertices.size()) - plan.vertex_candidates;
+  EXPECT_GT(samples, options.surface_samples / 2);
+  EXPECT_LE(samples, options.surface_samples);
+  int middle = 0;
+  for (int i = plan.vertex_candidates; i < static_cast<int>(plan.candidate_vertices.size()); ++i) {
+    EXPECT_EQ(plan.candidate_vertices[static_cast<size_t>(i)], -1);
+    const int face = plan.candidate_faces[static_cast<size_t>(i)];
+    ASSERT_GE(face, 0);
+    const Eigen::Vector3d p = plan.candidate_positions.row(i).transpose();
+    const Eigen::Vector3d n = plan.candidate_normals.row(i).transpose();
+    const Eigen::Vector3d a = v.row(f(face, 0)).transpose();
+    const Eigen::Vector3d ab = v.row(f(face, 1)).transpose() - a;
+    const Eigen::Vector3d ac = v.row(f(face, 2)).transpose() - a;
+    const Eigen::Vector3d outward = ab.cross(ac).normalized();
+    EXPECT_NEAR(n.dot(outward), 1.0, 1e-12) << i;
+    EXPECT_NEAR((p - a).dot(outward), 0.0, 1e-12) << i;  // on the face's plane
+    EXPECT_LE(p.cwiseAbs().maxCoeff(), half + 1e-12);
+    middle += std::abs(p.x()) < half / 2;
+  }
+  EXPECT_GT(middle, samples / 3);
+  ASSERT_TRUE(plan.certified()) << plan.grasp.why;
+  ASSERT_EQ(plan.contact_vertices.size(), plan.grasp.contacts.size());
+  ASSERT_EQ(plan.contact_faces.size(), plan.grasp.contacts.size());
+  for (size_t i = 0; i < plan.contact_vertices.size(); ++i) {
+    EXPECT_NE(plan.contact_vertices[i] < 0, plan.contact_faces[i] < 0) << "a contact is a vertex or a face point";
+  }
+  options.surface_samples = 0;
+  EXPECT_EQ(plan_on_handle(v, f, normals, 0, all, Superquadric(), options).candidate_vertices.size(), 8u);
 }
 
 }  // namespace
