@@ -25,6 +25,29 @@ void report(const HandlePlanOptions& options, const std::string& stage, const st
 
 }  // namespace
 
+HandleAxis handle_axis_of(const Superquadric& handle_model, const Eigen::Ref<const Eigen::MatrixXd>& candidates) {
+  HandleAxis axis;
+  // The fitted long axis: z for a bent part (its arc) or when a3 is the largest semi-axis,
+  // otherwise the local axis of the largest one (a flat handle's fit can lie with z across it).
+  const Eigen::Vector3d& size = handle_model.size();
+  int longest = 2;
+  if (!(handle_model.k() > 0.0)) {
+    for (int i = 0; i < 2; ++i)
+      if (size(i) > size(longest)) longest = i;
+  }
+  axis.direction = handle_model.rotation().col(longest);
+  axis.point = handle_model.translation();
+  if (candidates.rows() == 0) return axis;
+  // A fit whose centre lies off the handle's points (beyond their box grown by a tenth of its
+  // diagonal) would put the palm beside the handle: centre it on the points instead.
+  const Eigen::Vector3d lo = candidates.colwise().minCoeff().transpose();
+  const Eigen::Vector3d hi = candidates.colwise().maxCoeff().transpose();
+  const double margin = 0.1 * (hi - lo).norm();
+  const bool off = (axis.point.array() < lo.array() - margin).any() || (axis.point.array() > hi.array() + margin).any();
+  if (off || !axis.point.allFinite()) axis.point = candidates.colwise().mean().transpose();
+  return axis;
+}
+
 void check_plan_inputs(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const Eigen::Ref<const Eigen::MatrixXi>& faces,
                        const Eigen::Ref<const Eigen::MatrixXd>& normals, const HandlePlanOptions& options) {
   check_grasp_planner_options(options.planner);
@@ -125,19 +148,8 @@ HandlePlan plan_on_handle(const Eigen::Ref<const Eigen::MatrixXd>& vertices,
     }
     out.candidate_faces.assign(static_cast<size_t>(out.vertex_candidates), -1);
     out.candidate_faces.insert(out.candidate_faces.end(), sample_faces_of.begin(), sample_faces_of.end());
-    out.handle_axis.point = handle_model.translation();
-    out.handle_axis.direction = handle_model.rotation().col(2);
   }
   const int c = static_cast<int>(out.candidate_vertices.size());
-  {
-    const int hidden = out.hidden_vertices + out.hidden_samples;
-    report(options, "planning",
-           std::to_string(c) + " candidate(s) on the handle (" + std::to_string(out.vertex_candidates) + " vertices, " +
-               std::to_string(c - out.vertex_candidates) + " points on its faces" +
-               (hidden > 0 ? "; " + std::to_string(hidden) + " hidden inside another body" : std::string()) + ")" +
-               ", " + std::to_string(planner.fingers) + " fingers" +
-               (options.hand ? ", hand '" + options.hand->name + "'" : std::string()));
-  }
   out.candidate_positions.resize(c, 3);
   out.candidate_normals.resize(c, 3);
   for (int i = 0; i < out.vertex_candidates; ++i) {
@@ -147,6 +159,16 @@ HandlePlan plan_on_handle(const Eigen::Ref<const Eigen::MatrixXd>& vertices,
   for (int i = out.vertex_candidates; i < c; ++i) {
     out.candidate_positions.row(i) = sample_points[static_cast<size_t>(i - out.vertex_candidates)].transpose();
     out.candidate_normals.row(i) = sample_normals[static_cast<size_t>(i - out.vertex_candidates)].transpose();
+  }
+  if (handle >= 0) out.handle_axis = handle_axis_of(handle_model, out.candidate_positions);
+  {
+    const int hidden = out.hidden_vertices + out.hidden_samples;
+    report(options, "planning",
+           std::to_string(c) + " candidate(s) on the handle (" + std::to_string(out.vertex_candidates) + " vertices, " +
+               std::to_string(c - out.vertex_candidates) + " points on its faces" +
+               (hidden > 0 ? "; " + std::to_string(hidden) + " hidden inside another body" : std::string()) + ")" +
+               ", " + std::to_string(planner.fingers) + " fingers" +
+               (options.hand ? ", hand '" + options.hand->name + "'" : std::string()));
   }
   out.used_hand = options.hand.has_value();
   const int fingers = options.hand ? static_cast<int>(options.hand->fingers.size()) : planner.fingers;

@@ -43,7 +43,7 @@ struct HandlePlan {
   std::vector<int> contact_vertices;          ///< mesh vertex of each contact (same order as grasp.contacts), -1 for a sampled point
   std::vector<int> contact_faces;             ///< face of each contact that is a sampled point, -1 for a vertex
   bool used_hand = false;                     ///< true when options.hand was given
-  HandleAxis handle_axis;                     ///< the handle's fitted superquadric axis (centre, third rotation column)
+  HandleAxis handle_axis;                     ///< the handle's fitted superquadric axis (handle_axis_of)
   PalmPlacement palm;                         ///< with a hand: the placement of the grasp (or the best failed one)
   int placements_tried = 0;                   ///< with a hand: placements examined
   int placements_planned = 0;                 ///< with a hand: placements where every finger reached enough candidates
@@ -75,6 +75,13 @@ HandlePlan plan_on_handle(const Eigen::Ref<const Eigen::MatrixXd>& vertices,
                           const Eigen::Ref<const Eigen::MatrixXd>& normals, int handle,
                           const std::vector<int>& handle_vertices, const Superquadric& handle_model,
                           const HandlePlanOptions& options = {});
+
+/// The axis the hand approaches along (5.3.2): the handle's fitted superquadric's long axis - its z
+/// axis when bent or when a3 is the largest semi-axis, else the local axis of the largest - through
+/// the fit's centre, or through the candidates' centroid when that centre lies outside their
+/// bounding box grown by a tenth of its diagonal (a poor fit of a flat handle).
+/// @param candidates #C x 3 the handle's candidate points, m (may be empty: the fit's centre).
+HandleAxis handle_axis_of(const Superquadric& handle_model, const Eigen::Ref<const Eigen::MatrixXd>& candidates);
 
 /// The checks plan_on_handle makes before any work: planner and hand options, array shapes.
 /// @throws std::invalid_argument naming the offending value.

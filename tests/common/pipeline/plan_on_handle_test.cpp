@@ -102,5 +102,27 @@ TEST(PlanOnHandle, PointsOnLongFacesAreCandidatesBetweenFarVertices) {
   EXPECT_EQ(plan_on_handle(v, f, normals, 0, all, Superquadric(), options).candidate_vertices.size(), 8u);
 }
 
+// The hand's approach axis: the fit's long axis (z when bent), through the fit's centre unless
+// that lies off the handle's points.
+TEST(PlanOnHandle, HandleAxisIsTheFitsLongAxisThroughTheHandle) {
+  Eigen::MatrixXd points(4, 3);
+  points << -0.1, 0, 0, 0.1, 0, 0, 0, 0.01, 0, 0, -0.01, 0.01;
+  SuperquadricParameters p;
+  p.size = Eigen::Vector3d(0.1, 0.01, 0.03);  // longest along local x
+  p.rotation = Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();  // local x -> world y
+  p.translation = Eigen::Vector3d(0.01, 0.0, 0.0);
+  HandleAxis axis = handle_axis_of(Superquadric(p), points);
+  EXPECT_NEAR(std::abs(axis.direction.normalized().dot(Eigen::Vector3d::UnitY())), 1.0, 1e-12);
+  EXPECT_TRUE(axis.point.isApprox(p.translation));
+  p.k = 2.0;  // bent: the arc's axis z, whatever the sizes
+  axis = handle_axis_of(Superquadric(p), points);
+  EXPECT_NEAR(std::abs(axis.direction.normalized().dot(Eigen::Vector3d::UnitZ())), 1.0, 1e-12);
+  p.k = 0.0;
+  p.translation = Eigen::Vector3d(0.0, 0.33, 0.0);  // a poor fit, centred off the handle
+  axis = handle_axis_of(Superquadric(p), points);
+  EXPECT_TRUE(axis.point.isApprox(Eigen::Vector3d(points.colwise().mean().transpose())));
+  EXPECT_TRUE(handle_axis_of(Superquadric(p), Eigen::MatrixXd(0, 3)).point.isApprox(p.translation));
+}
+
 }  // namespace
 }  // namespace gbc

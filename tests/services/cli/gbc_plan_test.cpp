@@ -141,6 +141,37 @@ TEST_F(GbcPlan, MugGivesACertifiedGraspOnTheHandle) {
   }
 }
 
+// The six workshop tools (when ../shared has them): a certified grasp with free fingertips on
+// every one, and with each shipped hand on at least five (the hand is placed along the fitted
+// handle's long axis; the File's chosen part is the small ring of issue 5, where neither hand fits).
+TEST_F(GbcPlan, WorkshopToolsGetCertifiedGraspsWithAndWithoutAHand) {
+  const fs::path tools = fs::path(GBC_SHARED_DIR) / "data" / "workshop-tools";
+  if (!fs::is_directory(tools)) GTEST_SKIP() << "no " << tools;
+  const fs::path hands = fs::path(GBC_SOURCE_DIR) / "deploy" / "hands";
+  int free_ok = 0, dlr4_ok = 0, human5_ok = 0, seen = 0;
+  for (const char* tool : {"Adjustable_Wrench", "File", "Hammer", "Pliers", "Rubber_Mallet", "Screwdriver"}) {
+    const fs::path mesh = tools / tool / "mesh.ply";
+    if (!fs::exists(mesh)) continue;
+    ++seen;
+    for (const std::string hand : {"", "dlr4", "human5"}) {
+      const std::string json_path = (suite_dir() / (std::string(tool) + hand + ".json")).string();
+      const CommandOutput plan =
+          run_gbc("plan '" + mesh.string() + "' --model '" + model_ + "' --budget-ms 300 --json '" + json_path + "'" +
+                  (hand.empty() ? std::string() : " --hand '" + (hands / (hand + ".yaml")).string() + "'"));
+      const nlohmann::json j = nlohmann::json::parse(read_text(json_path));
+      if (j["status"] != "OK") continue;
+      EXPECT_EQ(plan.status, 0) << tool << " " << hand;
+      const int handle = j["handle"]["part"].get<int>();
+      for (const auto& c : j["contacts"]) EXPECT_EQ(c["part"].get<int>(), handle) << tool << " " << hand;
+      ++(hand.empty() ? free_ok : hand == "dlr4" ? dlr4_ok : human5_ok);
+    }
+  }
+  if (seen < 6) GTEST_SKIP() << "only " << seen << " of the six tools in " << tools;
+  EXPECT_EQ(free_ok, 6);
+  EXPECT_GE(dlr4_ok, 5);
+  EXPECT_GE(human5_ok, 5);
+}
+
 TEST_F(GbcPlan, NoGraspHasItsOwnStatus) {
   const std::string json_path = (suite_dir() / "nograsp.json").string();
   const CommandOutput plan =
