@@ -180,6 +180,17 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
     return out_of_time;
   };
 
+  // Rand_Na_Fingers (4.4): n-1 distinct, spaced, non-aligned candidates into `first`; false when
+  // the draw fails (the draws stop at the first finger too close to the others).
+  auto draw_first = [&](GraspRandom& random) {
+    for (int k = 0; k < n - 1; ++k) {
+      const int c = draw(random, k);
+      first[static_cast<std::size_t>(k)] = c;
+      first_points.row(k) = positions.row(c);
+      if (!spaced(c, k)) return false;
+    }
+    return non_aligned(first_points, o.alignment_tolerance);
+  };
   const bool quality_by_volume = o.new_test.basis.measure == BasisQuality::kNormalisedVolume;
   const ThreeFingerVolumes* volumes = n == 4 && m == 3 && quality_by_volume ? candidates.three_finger_volumes() : nullptr;
   // quality(L) of the drawn n-1 fingers (in first); `scratch` for the elimination when the
@@ -205,14 +216,7 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
     for (std::int64_t attempt = 0; attempt < 20 * static_cast<std::int64_t>(o.quantile_samples) &&
                                    static_cast<int>(qualities.size()) < o.quantile_samples;
          ++attempt) {
-      bool ok = true;
-      for (int k = 0; k < n - 1 && ok; ++k) {
-        const int c = draw(sample_rng, k);
-        ok = spaced(c, k);
-        first[static_cast<std::size_t>(k)] = c;
-        first_points.row(k) = positions.row(c);
-      }
-      if (ok && non_aligned(first_points, o.alignment_tolerance)) qualities.push_back(first_quality(sampler));
+      if (draw_first(sample_rng)) qualities.push_back(first_quality(sampler));
     }
     if (!qualities.empty()) {
       const auto at = qualities.begin() +
@@ -238,15 +242,7 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
   while (!done && r.first_draws < o.max_first_draws && r.nth_tests < o.max_nth_tests &&
          !((r.first_draws & 63) == 0 && time_up()) && !out_of_time) {
     ++r.first_draws;
-    // Rand_Na_Fingers (4.4): n-1 distinct, spaced, non-aligned candidates.
-    bool ok = true;
-    for (int k = 0; k < n - 1 && ok; ++k) {
-      const int c = draw(rng, k);
-      ok = spaced(c, k);
-      first[static_cast<std::size_t>(k)] = c;
-      first_points.row(k) = positions.row(c);
-    }
-    if (!ok || !non_aligned(first_points, o.alignment_tolerance)) {
+    if (!draw_first(rng)) {
       ++r.rejected_geometry;
       continue;
     }
