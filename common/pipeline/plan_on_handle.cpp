@@ -23,6 +23,90 @@ void report(const HandlePlanOptions& options, const std::string& stage, const st
   if (options.progress) options.progress(stage, detail);
 }
 
+// The planner's candidates on the handle into `out` (candidate_* fields, vertex_candidates,
+// hidden_*): its vertices with a usable outward normal, then points sampled on its faces (those
+// whose three corners are handle vertices), none hidden inside another body.
+void gather_candidates(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const Eigen::Ref<const Eigen::MatrixXi>& faces,
+                       const Eigen::Ref<const Eigen::MatrixXd>& normals, const std::vector<int>& handle_vertices,
+                       int surface_samples, HandlePlan& out) {
+  std::vector<Eigen::Vector3d> sample_points, sample_normals;
+  std::vector<int> sample_faces_of;
+  std::vector<int> usable;
+  std::vector<char> in_handle(static_cast<size_t>(vertices.rows()), 0);
+  for (int v : handle_vertices) {
+    if (v < 0 || v >= vertices.rows()) {
+      throw std::invalid_argument("plan_on_handle: handle vertex " + std::to_string(v) + " is outside [0, " +
+                                  std::to_string(vertices.rows()) + ")");
+    }
+    in_handle[static_cast<size_t>(v)] = 1;
+    const Eigen::Vector3d n = normals.row(v).transpose();
+    if (n.allFinite() && n.norm() > 1e-12 && vertices.row(v).allFinite()) usable.push_back(v);
+  }
+  const std::vector<bool> hidden = hidden_vertices(vertices, faces, usable);
+  for (size_t k = 0; k < usable.size(); ++k) {
+    if (hidden[k]) {
+      ++out.hidden_vertices;
+    } else {
+      out.candidate_vertices.push_back(usable[k]);
+    }
+  }
+  out.vertex_candidates = static_cast<int>(out.candidate_vertices.size());
+  if (surface_samples > 0) {
+    std::vector<int> handle_faces;
+    double area = 0.0;
+    for (Eigen::Index f = 0; f < faces.rows(); ++f) {
+      bool inside = true;
+      for (int k = 0; k < 3; ++k) {
+        const int v = faces(f, k);
+        inside = inside && v >= 0 && v < vertices.rows() && in_handle[static_cast<size_t>(v)];
+      }
+      if (!inside) continue;
+      handle_faces.push_back(static_cast<int>(f));
+      const Eigen::Vector3d a = vertices.row(faces(f, 0)).transpose();
+      const Eigen::Vector3d ab = vertices.row(faces(f, 1)).transpose() - a;
+      const Eigen::Vector3d ac = vertices.row(faces(f, 2)).transpose() - a;
+      area += 0.5 * ab.cross(ac).norm();
+    }
+    if (area > 0.0 && std::isfinite(area)) {
+      const FaceSamples samples =
+          sample_faces(vertices, faces, handle_faces, std::sqrt(area / surface_samples));
+      const std::vector<bool> hidden_sample = hidden_points(vertices, faces, samples.points, samples.faces);
+      for (size_t i = 0; i < samples.faces.size(); ++i) {
+        if (hidden_sample[i]) {
+          ++out.hidden_samples;
+          continue;
+        }
+        // The face's winding gives its normal; the corners' given normals say which side is out.
+        const int f = samples.faces[i];
+        Eigen::Vector3d n = samples.normals.row(static_cast<Eigen::Index>(i)).transpose();
+        Eigen::Vector3d corners = Eigen::Vector3d::Zero();
+        for (int k = 0; k < 3; ++k) {
+          const Eigen::Vector3d c = normals.row(faces(f, k)).transpose();
+          if (c.allFinite()) corners += c;
+        }
+        if (n.dot(corners) < 0.0) n = -n;
+        sample_points.push_back(samples.points.row(static_cast<Eigen::Index>(i)).transpose());
+        sample_normals.push_back(n);
+        sample_faces_of.push_back(f);
+        out.candidate_vertices.push_back(-1);
+      }
+    }
+  }
+  out.candidate_faces.assign(static_cast<size_t>(out.vertex_candidates), -1);
+  out.candidate_faces.insert(out.candidate_faces.end(), sample_faces_of.begin(), sample_faces_of.end());
+  const int c = static_cast<int>(out.candidate_vertices.size());
+  out.candidate_positions.resize(c, 3);
+  out.candidate_normals.resize(c, 3);
+  for (int i = 0; i < out.vertex_candidates; ++i) {
+    out.candidate_positions.row(i) = vertices.row(out.candidate_vertices[static_cast<size_t>(i)]);
+    out.candidate_normals.row(i) = normals.row(out.candidate_vertices[static_cast<size_t>(i)]);
+  }
+  for (int i = out.vertex_candidates; i < c; ++i) {
+    out.candidate_positions.row(i) = sample_points[static_cast<size_t>(i - out.vertex_candidates)].transpose();
+    out.candidate_normals.row(i) = sample_normals[static_cast<size_t>(i - out.vertex_candidates)].transpose();
+  }
+}
+
 }  // namespace
 
 HandleAxis handle_axis_of(const Superquadric& handle_model, const Eigen::Ref<const Eigen::MatrixXd>& candidates) {
@@ -80,86 +164,13 @@ HandlePlan plan_on_handle(const Eigen::Ref<const Eigen::MatrixXd>& vertices,
   planner.part = handle;
   t = Clock::now();  // planning: candidates (with the hidden-surface test), search, quality
 
-  // Candidates: the handle's vertices with a usable outward normal, then points sampled on its
-  // faces, none hidden inside another body.
-  std::vector<Eigen::Vector3d> sample_points, sample_normals;
-  std::vector<int> sample_faces_of;
   if (handle >= 0) {
-    std::vector<int> usable;
-    std::vector<char> in_handle(static_cast<size_t>(vertices.rows()), 0);
-    for (int v : handle_vertices) {
-      if (v < 0 || v >= vertices.rows()) {
-        throw std::invalid_argument("plan_on_handle: handle vertex " + std::to_string(v) + " is outside [0, " +
-                                    std::to_string(vertices.rows()) + ")");
-      }
-      in_handle[static_cast<size_t>(v)] = 1;
-      const Eigen::Vector3d n = normals.row(v).transpose();
-      if (n.allFinite() && n.norm() > 1e-12 && vertices.row(v).allFinite()) usable.push_back(v);
-    }
-    const std::vector<bool> hidden = hidden_vertices(vertices, faces, usable);
-    for (size_t k = 0; k < usable.size(); ++k) {
-      if (hidden[k]) {
-        ++out.hidden_vertices;
-      } else {
-        out.candidate_vertices.push_back(usable[k]);
-      }
-    }
-    out.vertex_candidates = static_cast<int>(out.candidate_vertices.size());
-    if (options.surface_samples > 0) {
-      std::vector<int> handle_faces;
-      double area = 0.0;
-      for (Eigen::Index f = 0; f < faces.rows(); ++f) {
-        bool inside = true;
-        for (int k = 0; k < 3; ++k) {
-          const int v = faces(f, k);
-          inside = inside && v >= 0 && v < vertices.rows() && in_handle[static_cast<size_t>(v)];
-        }
-        if (!inside) continue;
-        handle_faces.push_back(static_cast<int>(f));
-        const Eigen::Vector3d a = vertices.row(faces(f, 0)).transpose();
-        const Eigen::Vector3d ab = vertices.row(faces(f, 1)).transpose() - a;
-        const Eigen::Vector3d ac = vertices.row(faces(f, 2)).transpose() - a;
-        area += 0.5 * ab.cross(ac).norm();
-      }
-      if (area > 0.0 && std::isfinite(area)) {
-        const FaceSamples samples =
-            sample_faces(vertices, faces, handle_faces, std::sqrt(area / options.surface_samples));
-        const std::vector<bool> hidden_sample = hidden_points(vertices, faces, samples.points, samples.faces);
-        for (size_t i = 0; i < samples.faces.size(); ++i) {
-          if (hidden_sample[i]) {
-            ++out.hidden_samples;
-            continue;
-          }
-          // The face's winding gives its normal; the corners' given normals say which side is out.
-          const int f = samples.faces[i];
-          Eigen::Vector3d n = samples.normals.row(static_cast<Eigen::Index>(i)).transpose();
-          Eigen::Vector3d corners = Eigen::Vector3d::Zero();
-          for (int k = 0; k < 3; ++k) {
-            const Eigen::Vector3d c = normals.row(faces(f, k)).transpose();
-            if (c.allFinite()) corners += c;
-          }
-          if (n.dot(corners) < 0.0) n = -n;
-          sample_points.push_back(samples.points.row(static_cast<Eigen::Index>(i)).transpose());
-          sample_normals.push_back(n);
-          sample_faces_of.push_back(f);
-          out.candidate_vertices.push_back(-1);
-        }
-      }
-    }
-    out.candidate_faces.assign(static_cast<size_t>(out.vertex_candidates), -1);
-    out.candidate_faces.insert(out.candidate_faces.end(), sample_faces_of.begin(), sample_faces_of.end());
+    gather_candidates(vertices, faces, normals, handle_vertices, options.surface_samples, out);
+  } else {
+    out.candidate_positions.resize(0, 3);
+    out.candidate_normals.resize(0, 3);
   }
   const int c = static_cast<int>(out.candidate_vertices.size());
-  out.candidate_positions.resize(c, 3);
-  out.candidate_normals.resize(c, 3);
-  for (int i = 0; i < out.vertex_candidates; ++i) {
-    out.candidate_positions.row(i) = vertices.row(out.candidate_vertices[static_cast<size_t>(i)]);
-    out.candidate_normals.row(i) = normals.row(out.candidate_vertices[static_cast<size_t>(i)]);
-  }
-  for (int i = out.vertex_candidates; i < c; ++i) {
-    out.candidate_positions.row(i) = sample_points[static_cast<size_t>(i - out.vertex_candidates)].transpose();
-    out.candidate_normals.row(i) = sample_normals[static_cast<size_t>(i - out.vertex_candidates)].transpose();
-  }
   if (handle >= 0) out.handle_axis = handle_axis_of(handle_model, out.candidate_positions);
   {
     const int hidden = out.hidden_vertices + out.hidden_samples;
