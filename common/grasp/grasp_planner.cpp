@@ -191,6 +191,12 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
     }
     return non_aligned(first_points, o.alignment_tolerance);
   };
+  // The primitive wrenches of the drawn n-1 fingers into first_w.
+  auto load_first_wrenches = [&]() {
+    for (int k = 0; k < n - 1; ++k) {
+      first_w.middleCols(k * m, m) = edge_w.middleCols(first[static_cast<std::size_t>(k)] * m, m);
+    }
+  };
   const bool quality_by_volume = o.new_test.basis.measure == BasisQuality::kNormalisedVolume;
   const ThreeFingerVolumes* volumes = n == 4 && m == 3 && quality_by_volume ? candidates.three_finger_volumes() : nullptr;
   // quality(L) of the drawn n-1 fingers (in first); `scratch` for the elimination when the
@@ -198,7 +204,7 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
   auto first_quality = [&](NewForceClosureTest& scratch) {
     const double closed = volumes != nullptr ? volumes->max_volume(first[0], first[1], first[2]) : HUGE_VAL;
     if (std::isfinite(closed)) return closed;
-    for (int k = 0; k < n - 1; ++k) first_w.middleCols(k * m, m) = edge_w.middleCols(first[static_cast<std::size_t>(k)] * m, m);
+    load_first_wrenches();
     scratch.reset(first_w);
     return scratch.has_bases() ? scratch.quality() : 0.0;
   };
@@ -250,9 +256,7 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
       ++r.rejected_threshold;
       continue;
     }
-    for (int k = 0; k < n - 1; ++k) {
-      first_w.middleCols(k * m, m) = edge_w.middleCols(first[static_cast<std::size_t>(k)] * m, m);
-    }
+    load_first_wrenches();
     // Find_Basis and quality(L_basis) (4.5.2); the classic planner needs the determinants only for
     // a threshold and the force-closure check of the first fingers. Below the threshold reset
     // stops as soon as a bound decides it (the same for both methods).
