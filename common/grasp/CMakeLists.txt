@@ -7,6 +7,7 @@ target_sources(gbc_common PRIVATE
   contact_wrenches.cpp
   wrench_determinants.cpp
   three_finger_volumes.cpp
+  force_cone.cpp
   positive_dependency.cpp
   wrench_basis.cpp
   new_force_closure.cpp

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "grasp/force_cone.h"
 #include "grasp/grasp_random.h"
 
 namespace gbc {
@@ -58,6 +59,28 @@ void check_grasp_planner_options(const GraspPlannerOptions& o) {
 
 bool non_aligned(const Eigen::Ref<const Eigen::MatrixXd>& points, double tolerance) {
   if (points.rows() < 3) return false;
+  if (points.rows() == 3) {
+    // The 4-finger draw, once per draw: line_spread's test without its square roots. The third
+    // point's distance from the line through the farthest pair (a, b) exceeds tolerance * span
+    // exactly when |(b - a) x (c - a)|^2 > tolerance^2 span^4.
+    const Eigen::Vector3d p0 = points.row(0).transpose(), p1 = points.row(1).transpose(), p2 = points.row(2).transpose();
+    const double d01 = (p1 - p0).squaredNorm(), d02 = (p2 - p0).squaredNorm(), d12 = (p2 - p1).squaredNorm();
+    double span2 = d01;
+    Eigen::Vector3d a = p0, b = p1, c = p2;
+    if (d02 > span2) {
+      span2 = d02;
+      b = p2;
+      c = p1;
+    }
+    if (d12 > span2) {
+      span2 = d12;
+      a = p1;
+      b = p2;
+      c = p0;
+    }
+    if (!(span2 > 0.0)) return false;
+    return (b - a).cross(c - a).squaredNorm() > tolerance * tolerance * span2 * span2;
+  }
   const LineSpread spread = line_spread(points);
   return spread.span > 0.0 && spread.max_distance > tolerance * spread.span;
 }
@@ -244,6 +267,60 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
   const ThreeFingerVolumes* closed_form = o.closed_form_quality && threshold > 0.0 ? volumes : nullptr;
   const double closed_form_below = threshold * (1.0 - 1e-9);
 
+  // Find_Basis and quality(L_basis) (4.5.2) of the drawn n-1 fingers, then the quality threshold
+  // and the re-draw of force-closure first fingers; false when the draw is rejected (counted).
+  // The classic planner needs the determinants only for a threshold and the force-closure check
+  // of the first fingers. Below the threshold reset stops as soon as a bound decides it (the same
+  // for both methods).
+  // The force-cone screen (kNew): set up the bases only for an nth finger it lets through. Every
+  // draw the set-up would reject is still rejected (first fingers closed on their own positively
+  // span the forces too, so the screen lets their first nth finger through), and each nth finger
+  // is a fresh draw, so the grasps found follow the same distribution as with the set-up first.
+  const bool lazy_bases = o.method == ForceClosureMethod::kNew && o.force_cone_screen;
+  ForceCone forces;
+  Eigen::Matrix3Xd inward(3, n - 1);
+  // The closed form's verdict on the threshold (counted when it rejects).
+  auto below_closed_form = [&]() {
+    if (closed_form == nullptr || closed_form->max_volume(first[0], first[1], first[2]) >= closed_form_below) return false;
+    ++r.rejected_threshold;
+    return true;
+  };
+  auto set_up_bases = [&]() {
+    test.reset(first_w, threshold);
+    if (test.below_min_quality()) {
+      ++r.rejected_threshold;
+      return false;
+    }
+    if (!test.has_bases() || test.quality() < threshold) {
+      ++(!test.has_bases() ? r.rejected_geometry : r.rejected_threshold);
+      return false;
+    }
+    // Force-closure first fingers are re-drawn: checked before the nth fingers when testing
+    // them costs more than the check (qhull; every basis, where closed fingers pass many
+    // bases), and only once a grasp is accepted with Best_Basis alone (one solve per nth
+    // finger; most draws reject theirs and are re-drawn anyway, so the grasps found follow the
+    // same distribution, from a different random stream).
+    // Fingers whose forces lie in an open half-space (the force cone is pointed) cannot be.
+    if (o.redraw_closed_first && closure_first && !(lazy_bases && forces.pointed()) && test.first_fingers_closure()) {
+      ++r.rejected_closed;
+      return false;
+    }
+    return true;
+  };
+  // True when no wrench the test would try for nth finger j can be proved: each one's negated
+  // force part lies outside the cone of the first fingers' forces.
+  auto forces_exclude = [&](int j) {
+    const bool normal = o.new_test.nth_wrenches != NthFingerWrenches::kEdges;
+    const bool edges = o.new_test.nth_wrenches != NthFingerWrenches::kNormal;
+    if (normal && !forces.excludes(-normal_w.col(j).head<3>())) return false;
+    if (edges) {
+      for (int e = 0; e < m; ++e) {
+        if (!forces.excludes(-edge_w.col(j * m + e).head<3>())) return false;
+      }
+    }
+    return true;
+  };
+
   // The clock is read every 64 draws (a rejected draw costs ~1 us, the read a few percent of that).
   while (!done && r.first_draws < o.max_first_draws && r.nth_tests < o.max_nth_tests &&
          !((r.first_draws & 63) == 0 && time_up()) && !out_of_time) {
@@ -252,33 +329,17 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
       ++r.rejected_geometry;
       continue;
     }
-    if (closed_form != nullptr && closed_form->max_volume(first[0], first[1], first[2]) < closed_form_below) {
-      ++r.rejected_threshold;
-      continue;
-    }
+    if (below_closed_form()) continue;
+    bool bases_ready = false;
     load_first_wrenches();
-    // Find_Basis and quality(L_basis) (4.5.2); the classic planner needs the determinants only for
-    // a threshold and the force-closure check of the first fingers. Below the threshold reset
-    // stops as soon as a bound decides it (the same for both methods).
-    if (need_bases) {
-      test.reset(first_w, threshold);
-      if (test.below_min_quality()) {
-        ++r.rejected_threshold;
-        continue;
-      }
-      if (!test.has_bases() || test.quality() < threshold) {
-        ++(!test.has_bases() ? r.rejected_geometry : r.rejected_threshold);
-        continue;
-      }
-      // Force-closure first fingers are re-drawn: checked before the nth fingers when testing
-      // them costs more than the check (qhull; every basis, where closed fingers pass many
-      // bases), and only once a grasp is accepted with Best_Basis alone (one solve per nth
-      // finger; most draws reject theirs and are re-drawn anyway, so the grasps found follow the
-      // same distribution, from a different random stream).
-      if (o.redraw_closed_first && closure_first && test.first_fingers_closure()) {
-        ++r.rejected_closed;
-        continue;
-      }
+    if (!lazy_bases) {
+      if (need_bases && !set_up_bases()) continue;
+      bases_ready = true;
+    } else {
+      // The contact forces push inwards, around -normal: the smallest cap of those axes is the
+      // direction the cones lie furthest on the positive side of.
+      for (int k = 0; k < n - 1; ++k) inward.col(k) = -normals.row(first[static_cast<std::size_t>(k)]).transpose();
+      forces.reset(first_w.topRows(3), smallest_cap_axis(inward));
     }
     // 5.2.2: x < alpha -> one nth finger then re-draw; otherwise up to nmax (ntry <= nmax, 4.4).
     const int tries = rng.uniform() < o.alpha ? 1 : nmax;
@@ -288,6 +349,17 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
       if (!spaced(j, n - 1)) {
         ++r.rejected_nth_spacing;
         continue;
+      }
+      if (lazy_bases) {
+        if (forces_exclude(j)) {
+          ++r.nth_tests;
+          ++r.rejected_nth_forces;
+          continue;
+        }
+        if (!bases_ready) {
+          if (!set_up_bases()) break;  // the draw is rejected (counted): re-draw
+          bases_ready = true;
+        }
       }
       ++r.nth_tests;
       bool fc = false;
@@ -362,7 +434,8 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
     why << "no force-closure grasp within the budget (" << r.first_draws << " draws of " << n - 1
         << " fingers: " << r.rejected_geometry << " too close or aligned, " << r.rejected_threshold
         << " below the quality threshold " << threshold << ", " << r.rejected_closed << " closed on their own; "
-        << r.nth_tests << " nth-finger tests, " << r.rejected_nth_spacing << " nth fingers too close to the others, "
+        << r.nth_tests << " nth-finger tests (" << r.rejected_nth_forces << " decided by the force cone), "
+        << r.rejected_nth_spacing << " nth fingers too close to the others, "
         << r.elapsed_ms << " ms" << (out_of_time ? ", time budget reached" : "") << ")";
     return no_grasp(r, NoGraspReason::kBudgetExhausted, why.str());
   }

@@ -32,6 +32,7 @@ struct GraspPlannerOptions {
   double quality_quantile = 0.75;               ///< in [0, 1): also re-draw the n-1 fingers below this quantile of quality(L) over quantile_samples draws of them (spaced, non-aligned; their own random stream), the thesis' threshold chosen per object (5.2.1; 0.9 ~ Th4, its best on the sphere, 5.2.2); the larger of that and quality_threshold applies; 0: off (algorithm 4.4 as printed). 0.75 (~Th3): over 30 seeds the mean Ferrari-Canny quality rose on five of the six workshop tools against 0 (+4 to +71 %; Rubber_Mallet -1 %), where 0.9 lost 4-7 % on two of them
   int quantile_samples = 200;                   ///< draws of the n-1 fingers sampled for quality_quantile (>= 1)
   bool closed_form_quality = true;              ///< 4 fingers, 3 edges, normalised volume: reject first fingers below quality_threshold by the closed form (ThreeFingerVolumes, ~250 flops) before the elimination; the same draws are rejected, so the same grasp is found (false: the elimination decides every draw, to compare)
+  bool force_cone_screen = true;                ///< kNew: an nth finger whose wrenches' force parts (negated) lie outside the cone of the n-1 fingers' contact forces is rejected before the 6-D test (ForceCone, a necessary condition of prop. 21), and the n-1 fingers' bases are set up only for the first nth finger that passes; draws of n-1 fingers are rejected as before, so the grasps found follow the same distribution, from a different random stream (false: set up every draw, test every nth finger, to compare)
   bool redraw_closed_first = true;              ///< re-draw the n-1 fingers when their own wrenches are already force closure (5.2.1 and 5.2.2 draw first fingers "not in force-closure"): any nth finger would do, so the new test accepts every one and brings no quality (about a third of the draws on the sphere); both methods use the same check
 
   double alpha = 0.9;                           ///< after drawing n-1 fingers: with probability alpha try ONE nth finger, otherwise up to nmax (5.2.2; 0.9 was the thesis' best at Th0)
@@ -83,6 +84,7 @@ struct GraspPlanResult {
   std::int64_t rejected_closed = 0;      ///< draws re-drawn because the n-1 fingers were force closure already (redraw_closed_first)
   std::int64_t nth_tests = 0;            ///< force-closure tests of an nth finger
   std::int64_t rejected_nth_spacing = 0; ///< nth-finger candidates not tested: the same point as, or within min_spacing of, a first finger
+  std::int64_t rejected_nth_forces = 0;  ///< nth-finger tests (counted in nth_tests) decided by force_cone_screen without the 6-D test
   int grasps_found = 0;                  ///< force-closure grasps seen (<= best_of)
   double elapsed_ms = 0.0;               ///< wall-clock time of the search
 };
@@ -94,7 +96,9 @@ struct GraspPlanResult {
 ///     quality_quantile of sampled draws, when larger), and
 ///     (redraw_closed_first) while the n-1 fingers are force closure on their own, as the
 ///     thesis' experiments draw them;
-///  3. with probability alpha test one random nth finger, otherwise up to nmax of them;
+///  3. with probability alpha test one random nth finger, otherwise up to nmax of them (kNew with
+///     force_cone_screen: an nth finger whose force cannot be balanced by the first fingers' is
+///     rejected before the 6-D test, and step 2's bases are set up at the first one that passes);
 ///  4. stop at the first force-closure grasp (or keep the best of best_of by Ferrari-Canny).
 ///
 /// @param positions      #C x 3 candidate points, metres, object frame.

@@ -32,6 +32,7 @@
 
 #include "classify/handle_classifier.h"
 #include "grasp/contact_wrenches.h"
+#include "grasp/force_cone.h"
 #include "grasp/grasp_planner.h"
 #include "grasp/grasp_random.h"
 #include "grasp/hull_force_closure.h"
@@ -181,6 +182,7 @@ struct Totals {
   long candidates = 0;
   long new_not_lp = 0, edges_not_lp = 0, best_not_lp = 0;
   long hull_lp_disagree = 0, hull_errors = 0;
+  long screened = 0, screened_but_accepted = 0;  // ForceCone: 4th fingers excluded; of them accepted by a new test
   double worst_disagreement_quality = 0, worst_disagreement_margin = 0;
   std::vector<std::string> notes;  // every new-accepted, LP-rejected candidate and every qhull/LP disagreement
 };
@@ -192,10 +194,10 @@ void completeness(Object& o, int triples, std::uint64_t seed, bool print_simplex
   GraspRandom rng(seed);
   struct Row {
     double q, q_simplex;  // quality(L): normalised volume (default) and eq. 4.29 as printed
-    int classic, lp, fresh, edges, best, best_simplex, tried;
+    int classic, lp, fresh, edges, best, best_simplex, tried, screened;
   };
   std::vector<Row> rows;
-  std::vector<double> t_hull, t_lp, t_new, t_edges, t_best, t_setup, t_bound;
+  std::vector<double> t_hull, t_lp, t_new, t_edges, t_best, t_setup, t_bound, t_cone, t_screen;
   NewForceClosureOptions all_options;
   NewForceClosureOptions best_options;
   best_options.best_basis_only = true;
@@ -203,7 +205,9 @@ void completeness(Object& o, int triples, std::uint64_t seed, bool print_simplex
   best_simplex_options.basis.measure = BasisQuality::kSimplexVolume;
   NewForceClosureTest test(all_options), best(best_options), best_simplex(best_simplex_options);
   WrenchMatrix first(6, 9), all(6, 12), gammas(6, 4);
-  std::vector<char> fresh(static_cast<std::size_t>(tried)), edges(fresh.size()), bst(fresh.size());
+  std::vector<char> fresh(static_cast<std::size_t>(tried)), edges(fresh.size()), bst(fresh.size()), screened(fresh.size());
+  ForceCone cone;
+  Eigen::Matrix3Xd inward(3, 3);
   int attempts = 0;
   while (static_cast<int>(rows.size()) < triples && attempts < 100 * triples) {
     ++attempts;
@@ -221,6 +225,17 @@ void completeness(Object& o, int triples, std::uint64_t seed, bool print_simplex
     t = Clock::now();
     const bool closed = test.first_fingers_closure();
     t_bound.push_back(us_since(t));
+    // The planner's force-cone screen (force_cone_screen): its set-up per draw and its verdict
+    // on every 4th finger (the normal wrench's force part).
+    t = Clock::now();
+    for (int k = 0; k < 3; ++k) inward.col(k) = -o.normals.row(f[k]).transpose();
+    cone.reset(first.topRows(3), smallest_cap_axis(inward));
+    t_cone.push_back(us_since(t));
+    t = Clock::now();
+    for (int i = 0; i < tried; ++i) {
+      screened[static_cast<std::size_t>(i)] = cone.excludes(-o.normal.col(o.fourth[static_cast<std::size_t>(i)]).head<3>());
+    }
+    t_screen.push_back(us_since(t) / tried);
     if (closed) {  // qhull said not force closure: the facet search should agree
       char note[200];
       std::snprintf(note, sizeof note, "facet search: force closure, qhull: not: %s fingers %d %d %d", o.name.c_str(), f[0], f[1], f[2]);
@@ -231,7 +246,7 @@ void completeness(Object& o, int triples, std::uint64_t seed, bool print_simplex
     best_simplex.reset(first);
     double q_simplex = 0.0;
     for (const WrenchBasis& b : test.bases()) q_simplex = std::max(q_simplex, b.simplex_volume);
-    Row row{test.quality(), q_simplex, 0, 0, 0, 0, 0, 0, 0};
+    Row row{test.quality(), q_simplex, 0, 0, 0, 0, 0, 0, 0, 0};
     // The new tests, timed over the whole vertex loop (a test is tens of ns: timing each call
     // would measure the clock).
     t = Clock::now();
@@ -267,6 +282,9 @@ void completeness(Object& o, int triples, std::uint64_t seed, bool print_simplex
       row.edges += edges[u];
       row.best += bst[u];
       row.best_simplex += best_simplex.test(o.normal.col(d)).accepted;
+      totals.screened += screened[u];
+      totals.screened_but_accepted += screened[u] && (fresh[u] || bst[u]);
+      row.screened += screened[u];
       totals.new_not_lp += fresh[u] && !lp.force_closure;
       totals.edges_not_lp += edges[u] && !lp.force_closure;
       totals.best_not_lp += bst[u] && !lp.force_closure;
@@ -336,7 +354,13 @@ void completeness(Object& o, int triples, std::uint64_t seed, bool print_simplex
     }
   }
   const Stats sh = stats(t_hull), sl = stats(t_lp), sn = stats(t_new), se = stats(t_edges),
-              sb = stats(t_best), ss = stats(t_setup), sq = stats(t_bound);
+              sb = stats(t_best), ss = stats(t_setup), sq = stats(t_bound), sc = stats(t_cone), sr = stats(t_screen);
+  long tried_all = 0, fresh_all = 0, screened_all = 0;
+  for (const Row& r : rows) {
+    tried_all += r.tried;
+    fresh_all += r.fresh;
+    screened_all += r.screened;
+  }
   std::printf("\n## %s: time per force-closure test (us; new tests: per 4th finger, averaged over each location's loop)\n", o.name.c_str());
   std::printf("| test | median | p95 | mean | ratio of medians to classic | ratio of p95 |\n|---|---|---|---|---|---|\n");
   std::printf("| classic qhull (12 wrenches) | %.2f | %.2f | %.2f | 1 | 1 |\n", sh.median, sh.p95, sh.mean);
@@ -346,6 +370,11 @@ void completeness(Object& o, int triples, std::uint64_t seed, bool print_simplex
   std::printf("| new, normal wrench, best basis | %.4f | %.4f | %.4f | %.5f | %.5f |\n", sb.median, sb.p95, sb.mean, sb.median / sh.median, sb.p95 / sh.p95);
   std::printf("| new set-up per 3 fingers (reset: elimination, Best_Basis) | %.3f | %.3f | %.3f | %.4f | %.4f |\n", ss.median, ss.p95, ss.mean, ss.median / sh.median, ss.p95 / sh.p95);
   std::printf("| are the 3 fingers force closure? (positive dependency, then the first facet of an open draw; per 3 fingers) | %.3f | %.3f | %.3f | %.4f | %.4f |\n", sq.median, sq.p95, sq.mean, sq.median / sh.median, sq.p95 / sh.p95);
+  std::printf("| force-cone screen set-up per 3 fingers (ForceCone, smallest_cap_axis) | %.3f | %.3f | %.3f | %.4f | %.4f |\n", sc.median, sc.p95, sc.mean, sc.median / sh.median, sc.p95 / sh.p95);
+  std::printf("| force-cone screen per 4th finger: excludes %.1f %% of them, %.1f %% of those the new test (normal, all bases) rejects | %.4f | %.4f | %.4f | %.5f | %.5f |\n",
+              100.0 * static_cast<double>(screened_all) / static_cast<double>(tried_all),
+              100.0 * static_cast<double>(screened_all) / static_cast<double>(tried_all - fresh_all), sr.median, sr.p95, sr.mean,
+              sr.median / sh.median, sr.p95 / sh.p95);
 }
 
 // One planner configuration of the rapidity tables.
@@ -450,6 +479,7 @@ double probe_draws_ms(const Object& o, double threshold, std::int64_t draws, int
     p.alpha = 1.0;
     p.seed = seed + static_cast<std::uint64_t>(run);
     p.compute_quality = false;
+    p.force_cone_screen = false;  // every probe draw reaches the (free) test, as the floor assumes
     p.max_nth_tests = draws;
     p.time_budget_ms = 0.0;
     const double c0 = thread_cpu_ms();
@@ -614,6 +644,8 @@ int main(int argc, char** argv) {
   std::printf("| new (normal, all bases) accepted, LP rejected | %ld |\n", totals.new_not_lp);
   std::printf("| new (normal + edges, all bases) accepted, LP rejected | %ld |\n", totals.edges_not_lp);
   std::printf("| new (best basis) accepted, LP rejected | %ld |\n", totals.best_not_lp);
+  std::printf("| force-cone screen excluded (%ld), new (normal, all bases or best basis) accepted | %ld |\n", totals.screened,
+              totals.screened_but_accepted);
   std::printf("| qhull != LP | %ld (agreement %.4f %%; qhull errors %ld; largest |hull quality| among them %.2e, largest LP margin %.2e) |\n",
               totals.hull_lp_disagree,
               100.0 * (1.0 - static_cast<double>(totals.hull_lp_disagree) / static_cast<double>(totals.candidates)),

@@ -143,6 +143,9 @@ TEST(GraspPlannerTest, ClosedFormQualityRejectsTheDrawsTheEliminationRejects) {
           o.seed = seed;
           o.max_first_draws = 20000;  // the mug handle has few locations above 0.3
           o.time_budget_ms = 0.0;
+          // The screen sets the bases up after the nth finger is drawn, so a draw the elimination
+          // rejects would take its random numbers in one run and not in the other.
+          o.force_cone_screen = false;
           const GraspPlanResult fast = plan_grasp(c.positions, c.normals, c.com, o);
           o.closed_form_quality = false;
           const GraspPlanResult slow = plan_grasp(c.positions, c.normals, c.com, o);
@@ -159,6 +162,44 @@ TEST(GraspPlannerTest, ClosedFormQualityRejectsTheDrawsTheEliminationRejects) {
         }
       }
     }
+  }
+}
+
+// The force-cone screen rejects nth fingers whose force the first fingers cannot balance before
+// the 6-D test and sets the bases up only for one that passes: a necessary condition of prop. 21,
+// so a draw of n-1 fingers yields a grasp exactly as often as without it. Over 600 seeds the draws
+// per grasp agree within 10 % (each is geometric with mean ~15: the means' standard error is
+// ~4 %), every grasp is certified, and the screen decides a third or more of the nth tests.
+TEST(GraspPlannerTest, ForceConeScreenSparesTestsNotGrasps) {
+  for (const Candidates& c : {sphere_candidates(), mug_handle_candidates()}) {
+    GraspPlannerOptions o;
+    o.wrenches.torque_length = c.length;
+    o.quality_quantile = 0.0;
+    o.alpha = 1.0;
+    o.compute_quality = false;
+    o.time_budget_ms = 0.0;
+    const GraspCandidates candidates(c.positions, c.normals, c.com, o.wrenches);
+    double draws[2] = {0.0, 0.0};
+    std::int64_t tests = 0, screened = 0;
+    for (int screen = 0; screen < 2; ++screen) {
+      o.force_cone_screen = screen == 1;
+      for (std::uint64_t seed = 1; seed <= 600; ++seed) {
+        o.seed = seed;
+        const GraspPlanResult r = plan_grasp(candidates, o);
+        ASSERT_EQ(r.status, GraspStatus::kForceClosure) << r.why;
+        draws[screen] += static_cast<double>(r.first_draws - r.rejected_geometry);
+        if (screen == 1) {
+          tests += r.nth_tests;
+          screened += r.rejected_nth_forces;
+          const CertificateCheck check = verify_certificate(r.contacts, c.com, o.wrenches, r.certificate);
+          ASSERT_TRUE(check.valid) << "seed " << seed << ": " << check.reason;
+        } else {
+          EXPECT_EQ(r.rejected_nth_forces, 0);
+        }
+      }
+    }
+    EXPECT_NEAR(draws[1] / draws[0], 1.0, 0.1) << "draws per grasp with / without the screen";
+    EXPECT_GT(static_cast<double>(screened), 0.33 * static_cast<double>(tests)) << screened << " of " << tests;
   }
 }
 
