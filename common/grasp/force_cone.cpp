@@ -7,7 +7,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "grasp/contact_wrenches.h"
 
 namespace gbc {
 
@@ -49,9 +48,12 @@ void ForceCone::reset(const Eigen::Ref<const Eigen::Matrix<double, 3, Eigen::Dyn
     if (!(sum_length > kMargin * static_cast<double>(k))) return;
     axis_ = sum / sum_length;
   }
-  const Eigen::Matrix<double, 3, 2> frame = tangent_frame(axis_);
-  u_ = frame.col(0);
-  v_ = frame.col(1);
+  // Any two independent directions in the plane will do: whether a point lies in the hull of
+  // others does not change under a linear map of the plane (no normalisation needed).
+  Eigen::Index least = 0;
+  axis_.cwiseAbs().minCoeff(&least);
+  u_ = axis_.cross(Eigen::Vector3d::Unit(least));
+  v_ = axis_.cross(u_);
   projected_.resize(static_cast<std::size_t>(2 * k));
   scale_ = 0.0;
   for (Eigen::Index i = 0; i < k; ++i) {
@@ -115,26 +117,27 @@ Eigen::Vector3d smallest_cap_axis(const Eigen::Ref<const Eigen::Matrix<double, 3
     return length > kMargin ? Eigen::Vector3d(mean / length) : Eigen::Vector3d::Zero();
   }
   if (p == 3) {
-    // Three fingers (the 4-finger grasp), once per draw: the same candidates with fixed sizes.
-    const Eigen::Vector3d d0 = directions.col(0), d1 = directions.col(1), d2 = directions.col(2);
-    Eigen::Vector3d best = Eigen::Vector3d::Zero();
-    double best_cosine = kMargin;
-    auto consider = [&](const Eigen::Vector3d& centre) {
-      const double cosine = std::min({centre.dot(d0), centre.dot(d1), centre.dot(d2)});
-      if (cosine > best_cosine) {
-        best_cosine = cosine;
-        best = centre;
-      }
-    };
-    const std::array<Eigen::Vector3d, 3> middles = {d0 + d1, d0 + d2, d1 + d2};
-    for (const Eigen::Vector3d& middle : middles) {
-      const double length = middle.norm();
-      if (length > kMargin) consider(middle / length);
+    // Three fingers (the 4-finger grasp), once per draw, without trying every candidate: the
+    // smallest cap is the one on the farthest pair (a, b) when it holds the third direction c,
+    // else the circumscribed one.
+    Eigen::Vector3d a = directions.col(0), b = directions.col(1), c = directions.col(2);
+    const double ab = a.dot(b), ac = a.dot(c), bc = b.dot(c);
+    if (ac < ab && ac <= bc) std::swap(b, c);       // (a, c) farthest
+    else if (bc < ab && bc < ac) std::swap(a, c);  // (b, c) farthest
+    const double cosine_ab = a.dot(b);
+    const Eigen::Vector3d middle = a + b;
+    Eigen::Vector3d centre;
+    if (middle.dot(c) >= 1.0 + cosine_ab) {
+      centre = middle;
+    } else {
+      centre = (b - a).cross(c - a);
+      if (centre.dot(a) < 0.0) centre = -centre;
     }
-    const Eigen::Vector3d normal = (d1 - d0).cross(d2 - d0);
-    const double normal_length = normal.norm();
-    if (normal_length > kMargin) consider((normal.dot(d0) >= 0.0 ? normal : Eigen::Vector3d(-normal)) / normal_length);
-    return best;
+    const double length = centre.norm();
+    if (!(length > 0.0)) return Eigen::Vector3d::Zero();
+    centre /= length;
+    const double cosine = std::min({centre.dot(a), centre.dot(b), centre.dot(c)});
+    return cosine > kMargin ? centre : Eigen::Vector3d::Zero();
   }
   // A cap is given by its centre c and its smallest cosine: it holds d when c . d >= that.
   Eigen::Vector3d best = Eigen::Vector3d::Zero();

@@ -55,7 +55,7 @@ class ForceCone {
  private:
   bool pointed_ = false;
   Eigen::Vector3d axis_ = Eigen::Vector3d::Zero();  // unit s
-  Eigen::Vector3d u_ = Eigen::Vector3d::Zero();     // plane frame: u, v orthonormal, both orthogonal to s
+  Eigen::Vector3d u_ = Eigen::Vector3d::Zero();     // plane frame: u, v independent (not unit), both orthogonal to s
   Eigen::Vector3d v_ = Eigen::Vector3d::Zero();
   std::vector<double> projected_;  // 2 k coordinates of the generators' projections (u, v)
   double scale_ = 0.0;             // largest |projection|: the size of the hull in the plane

@@ -200,7 +200,7 @@ namespace {
 // draws that pass the quality threshold need it). Returns det(A), 0 on a zero remaining column
 // (rank < 6). K > 0 fixes k at compile time (unrolled, vectorised).
 template <int K>
-double eliminate(double* a, int k_runtime, int* perm) {
+double eliminate(double* a, int k_runtime, int* perm, RowOperations& ops) {
   const int k = K > 0 ? K : k_runtime;
   for (int j = 0; j < k; ++j) perm[j] = j;
   double det = 1.0;
@@ -236,6 +236,7 @@ double eliminate(double* a, int k_runtime, int* perm) {
       pi = better ? i : pi;
     }
     if (!(largest > 0.0)) return 0.0;
+    ops.swap[static_cast<std::size_t>(r)] = pi;
     if (pi != r) {
       for (int j = 0; j < k; ++j) std::swap(a[r * k + j], a[pi * k + j]);
       det = -det;
@@ -243,6 +244,8 @@ double eliminate(double* a, int k_runtime, int* perm) {
     const double pivot = a[r * k + r];
     det *= pivot;
     const double inv = 1.0 / pivot;
+    // The step's row operations, to apply them to other vectors later (pivot_coordinates).
+    for (int i = 0; i < 6; ++i) ops.factor[static_cast<std::size_t>(6 * r + i)] = i == r ? inv : a[i * k + r];
     // A local copy of the scaled pivot row: the updates below cannot alias it, so they vectorise.
     for (int j = 0; j < k; ++j) prow[static_cast<std::size_t>(j)] = a[r * k + j] * inv;
     for (int j = 0; j < k; ++j) a[r * k + j] = prow[static_cast<std::size_t>(j)];
@@ -292,11 +295,10 @@ void WrenchDeterminants::reset(const Eigen::Ref<const WrenchMatrix>& wrenches) {
     const double inv = n > 0.0 ? 1.0 / n : 0.0;
     for (int r = 0; r < 6; ++r) a[r * k + j] = w_(r, j) * inv;
   }
-  pivot_det_ = full_rank_ ? (k == 9 ? eliminate<9>(a, k, order_.data()) : eliminate<0>(a, k, order_.data())) : 0.0;
+  pivot_det_ = full_rank_ ? (k == 9 ? eliminate<9>(a, k, order_.data(), ops_) : eliminate<0>(a, k, order_.data(), ops_)) : 0.0;
   full_rank_ = pivot_det_ != 0.0;
   minors_ready_ = false;
   determinants_ready_ = false;
-  inverse_ready_ = false;
   rank_factors_ready_ = false;
   max_volume_ = 0.0;
   max_volume_six_ = -1;
@@ -304,8 +306,6 @@ void WrenchDeterminants::reset(const Eigen::Ref<const WrenchMatrix>& wrenches) {
   volume_bound_ = 0.0;
   if (!full_rank_) {
     for (int p = 0; p < k; ++p) order_[static_cast<std::size_t>(p)] = p;
-    inverse_.setZero();
-    inverse_ready_ = true;
     std::fill(det_.begin(), det_.end(), 0.0);
     std::fill(minors_.begin(), minors_.end(), 0.0);
     minors_ready_ = true;
@@ -328,12 +328,22 @@ void WrenchDeterminants::reset(const Eigen::Ref<const WrenchMatrix>& wrenches) {
   volume_bound_ *= 1.0 + 1e-12;  // rounding: the bound must not fall below a computed volume
 }
 
-void WrenchDeterminants::compute_inverse() const {
-  // A^-1 of the unit pivot columns in position order (~430 flops, only for draws that get tested).
-  Eigen::Matrix<double, 6, 6> pivots;
-  for (int p = 0; p < 6; ++p) pivots.col(p) = w_.col(column_index(p)) / norm(p);
-  inverse_ = invert_basis(pivots);
-  inverse_ready_ = true;
+Wrench WrenchDeterminants::pivot_coordinates(const Wrench& x) const {
+  if (!full_rank_) return Wrench::Zero();
+  // The elimination's row operations turned the pivot columns A into I: applied to x they give
+  // A^-1 x in ~40 flops, without forming A^-1.
+  Wrench y = x;
+  for (int r = 0; r < 6; ++r) {
+    const int pi = ops_.swap[static_cast<std::size_t>(r)];
+    if (pi != r) std::swap(y(r), y(pi));
+    const double* f = ops_.factor.data() + 6 * r;
+    y(r) *= f[r];
+    const double yr = y(r);
+    for (int i = 0; i < 6; ++i) {
+      if (i != r) y(i) -= f[i] * yr;
+    }
+  }
+  return y;
 }
 
 void WrenchDeterminants::compute_rank_factors() const {

@@ -54,11 +54,19 @@ const WrenchCombinations& wrench_combinations(int k);
 /// Largest k that wrench_combinations accepts.
 constexpr int kMaxBasisColumns = 24;
 
+/// The row operations of a Gauss-Jordan elimination of 6 rows: at step r, swap rows r and
+/// swap[r], scale row r by factor[6 r + r], then subtract factor[6 r + i] times row r from every
+/// other row i. Applied in order to a vector they multiply it by the inverse of the pivot columns.
+struct RowOperations {
+  std::array<int, 6> swap{};
+  std::array<double, 36> factor{};
+};
+
 /// All 6 x 6 determinants of the unit-normalised columns U of a 6 x k wrench matrix W (every
 /// 6-subset: |det U_S| = |det W_S| / prod |w_i| is the normalised volume, with the sign of
 /// det W_S) and the Cramer numerators det[U_T, x] of a seventh wrench x for every 5-subset T, in
 /// pivot coordinates: one Gauss-Jordan elimination with complete pivoting picks six
-/// well-conditioned pivot columns A of U and gives M = A^-1 U_rest and A^-1; every determinant is
+/// well-conditioned pivot columns A of U and gives M = A^-1 U_rest (and A^-1 as its row operations); every determinant is
 /// then det(A) times one minor of the 6 x (k - 6) matrix M (~1,000 flops for k = 9, against
 /// ~5,000 for Laplace expansions and ~20,000 for 84 LU factorisations), and a numerator is
 /// linear in y = A^-1 x with at most k - 5 terms. Normalising changes no sign: the facet and
@@ -134,11 +142,9 @@ class WrenchDeterminants {
   Eigen::Map<const Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor>> pivot_complement() const {
     return {m_.data(), 6, columns() - 6};
   }
-  /// y = A^-1 x: numerators are linear in it (five_coefficients). A^-1 is formed on first use.
-  Wrench pivot_coordinates(const Wrench& x) const {
-    if (!inverse_ready_) compute_inverse();
-    return inverse_ * x;
-  }
+  /// y = A^-1 x: numerators are linear in it (five_coefficients). The elimination's row
+  /// operations applied to x (A^-1 is never formed); zero when the wrenches have rank < 6.
+  Wrench pivot_coordinates(const Wrench& x) const;
   /// det[U_T, x] for every five T (x the last column) from y = pivot_coordinates(x), into `out`.
   void numerators_from(const Wrench& y, std::vector<double>& out) const;
   /// det[U_T, x] for every five T, into `out` (resized to C(k, 5)).
@@ -149,7 +155,6 @@ class WrenchDeterminants {
  private:
   void compute_minors() const;        // minors_ and max_volume_* (lazily: a rejected draw may need neither)
   void compute_determinants() const;  // det_
-  void compute_inverse() const;       // inverse_
   void compute_rank_factors() const;  // force_scale_, torque_scale_, rank_factor_
 
   const WrenchCombinations* tables_ = nullptr;
@@ -159,8 +164,7 @@ class WrenchDeterminants {
   mutable std::vector<double> rank_factor_;  // per column: |w| / |D w|
   mutable double force_scale_ = 0.0, torque_scale_ = 0.0;
   mutable bool rank_factors_ready_ = false;
-  mutable bool inverse_ready_ = false;
-  mutable Eigen::Matrix<double, 6, 6> inverse_ = Eigen::Matrix<double, 6, 6>::Zero();  // A^-1, A = pivot columns of U in position order
+  RowOperations ops_;                // the elimination's steps: A^-1 = their product
   double pivot_det_ = 0.0;           // det(A)
   bool full_rank_ = false;
   double volume_bound_ = 0.0;
