@@ -203,16 +203,20 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
     return out_of_time;
   };
 
-  // Rand_Na_Fingers (4.4): n-1 distinct, spaced, non-aligned candidates into `first`; false when
-  // the draw fails (the draws stop at the first finger too close to the others).
-  auto draw_first = [&](GraspRandom& random) {
+  // Rand_Na_Fingers (4.4): n-1 distinct, spaced candidates into `first`; false when the draw
+  // fails (the draws stop at the first finger too close to the others). draw_first also asks
+  // for non-aligned ones.
+  auto draw_spaced = [&](GraspRandom& random) {
     for (int k = 0; k < n - 1; ++k) {
       const int c = draw(random, k);
       first[static_cast<std::size_t>(k)] = c;
       first_points.row(k) = positions.row(c);
       if (!spaced(c, k)) return false;
     }
-    return non_aligned(first_points, o.alignment_tolerance);
+    return true;
+  };
+  auto draw_first = [&](GraspRandom& random) {
+    return draw_spaced(random) && non_aligned(first_points, o.alignment_tolerance);
   };
   // The primitive wrenches of the drawn n-1 fingers into first_w.
   auto load_first_wrenches = [&]() {
@@ -325,11 +329,18 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
   while (!done && r.first_draws < o.max_first_draws && r.nth_tests < o.max_nth_tests &&
          !((r.first_draws & 63) == 0 && time_up()) && !out_of_time) {
     ++r.first_draws;
-    if (!draw_first(rng)) {
+    // With the closed form, the threshold is asked before the alignment: it rejects most draws,
+    // and aligned fingers have quality 0 (prop. 18), so the same draws are rejected (some counted
+    // below the threshold instead of aligned) from the same random numbers.
+    if (!draw_spaced(rng) || (closed_form == nullptr && !non_aligned(first_points, o.alignment_tolerance))) {
       ++r.rejected_geometry;
       continue;
     }
     if (below_closed_form()) continue;
+    if (closed_form != nullptr && !non_aligned(first_points, o.alignment_tolerance)) {
+      ++r.rejected_geometry;
+      continue;
+    }
     bool bases_ready = false;
     load_first_wrenches();
     if (!lazy_bases) {

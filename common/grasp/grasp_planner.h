@@ -79,7 +79,7 @@ struct GraspPlanResult {
   double quality_threshold = 0.0;               ///< the threshold the search applied: quality_threshold, or the quality_quantile's value when larger
   // Diagnostics.
   std::int64_t first_draws = 0;          ///< n-1 finger sets drawn (including rejected ones)
-  std::int64_t rejected_geometry = 0;    ///< draws rejected for spacing or alignment
+  std::int64_t rejected_geometry = 0;    ///< draws rejected for spacing or alignment (with closed_form_quality and a threshold, aligned draws below it count in rejected_threshold)
   std::int64_t rejected_threshold = 0;   ///< draws rejected by the quality threshold
   std::int64_t rejected_closed = 0;      ///< draws re-drawn because the n-1 fingers were force closure already (redraw_closed_first)
   std::int64_t nth_tests = 0;            ///< force-closure tests of an nth finger

@@ -153,7 +153,9 @@ TEST(GraspPlannerTest, ClosedFormQualityRejectsTheDrawsTheEliminationRejects) {
           EXPECT_EQ(fast.status, slow.status) << where;
           EXPECT_EQ(fast.candidate_indices, slow.candidate_indices) << where;
           EXPECT_EQ(fast.first_draws, slow.first_draws) << where;
-          EXPECT_EQ(fast.rejected_threshold, slow.rejected_threshold) << where;
+          // Aligned draws below the threshold: the closed form asks the threshold first.
+          EXPECT_EQ(fast.rejected_threshold + fast.rejected_geometry, slow.rejected_threshold + slow.rejected_geometry) << where;
+          EXPECT_GE(fast.rejected_threshold, slow.rejected_threshold) << where;
           EXPECT_EQ(fast.nth_tests, slow.nth_tests) << where;
           EXPECT_EQ(fast.basis_quality, slow.basis_quality) << where;
           if (fast.status == GraspStatus::kForceClosure) {
