@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -16,6 +17,9 @@ namespace gbc {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Margin of the closed form's closure test (NewForceClosureTest::first_fingers_closure's).
+constexpr double kClosureMargin = 1e-12;
 
 double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -283,6 +287,7 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
   const bool lazy_bases = o.method == ForceClosureMethod::kNew && o.force_cone_screen;
   ForceCone forces;
   Eigen::Matrix3Xd inward(3, n - 1);
+  const ThreeFingerVolumes* closure_volumes = o.closed_form_quality && n == 4 ? candidates.three_finger_volumes() : nullptr;
   // The closed form's verdict on the threshold (counted when it rejects).
   auto below_closed_form = [&]() {
     if (closed_form == nullptr || closed_form->max_volume(first[0], first[1], first[2]) >= closed_form_below) return false;
@@ -290,6 +295,19 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
     return true;
   };
   auto set_up_bases = [&]() {
+    // Force-closure first fingers are re-drawn (see below). Three fingers of three edges: the
+    // closed form's null space decides it before the elimination (a third of the draws on the
+    // sphere are closed and need nothing else); fingers whose forces lie in an open half-space
+    // (the force cone is pointed) cannot be.
+    const bool ask_closure = o.redraw_closed_first && closure_first && !(lazy_bases && forces.pointed());
+    std::optional<bool> closed;
+    if (ask_closure && closure_volumes != nullptr) {
+      closed = closure_volumes->force_closure(first[0], first[1], first[2], kClosureMargin);
+      if (closed.value_or(false)) {
+        ++r.rejected_closed;
+        return false;
+      }
+    }
     test.reset(first_w, threshold);
     if (test.below_min_quality()) {
       ++r.rejected_threshold;
@@ -304,8 +322,7 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
     // bases), and only once a grasp is accepted with Best_Basis alone (one solve per nth
     // finger; most draws reject theirs and are re-drawn anyway, so the grasps found follow the
     // same distribution, from a different random stream).
-    // Fingers whose forces lie in an open half-space (the force cone is pointed) cannot be.
-    if (o.redraw_closed_first && closure_first && !(lazy_bases && forces.pointed()) && test.first_fingers_closure()) {
+    if (ask_closure && !closed.has_value() && test.first_fingers_closure()) {
       ++r.rejected_closed;
       return false;
     }

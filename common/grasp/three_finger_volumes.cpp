@@ -1,11 +1,14 @@
 #include "grasp/three_finger_volumes.h"
 
 #include <Eigen/LU>
+#include <optional>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+
+#include "grasp/positive_dependency.h"
 
 namespace gbc {
 
@@ -59,25 +62,41 @@ inline double largest_pair_minor(const double* u, const double* v) {
 
 }  // namespace
 
+// The blocks of K for candidates a, b, c: row 0 is squeeze a-b, row 1 b-c, row 2 c-a, and
+// K = [alpha0 -beta0 0; 0 beta1 -gamma1; -alpha2 0 gamma2] (blocks a, b, c of 3 columns): finger
+// a's edge coefficients under squeezes t are alpha0 t0 - alpha2 t2, and so on.
+struct SqueezeBlocks {
+  double alpha0[3], beta0[3], beta1[3], gamma1[3], gamma2[3], alpha2[3];
+};
+
+void squeeze_blocks(const double* fa, const double* fb, const double* fc, SqueezeBlocks& k) {
+  // The squeezes: d between a and b, e between b and c, g between c and a.
+  const double d[3] = {fb[0] - fa[0], fb[1] - fa[1], fb[2] - fa[2]};
+  const double e[3] = {fc[0] - fb[0], fc[1] - fb[1], fc[2] - fb[2]};
+  const double g[3] = {fa[0] - fc[0], fa[1] - fc[1], fa[2] - fc[2]};
+  apply(fa + 3, d, k.alpha0);
+  apply(fb + 3, d, k.beta0);
+  apply(fb + 3, e, k.beta1);
+  apply(fc + 3, e, k.gamma1);
+  apply(fc + 3, g, k.gamma2);
+  apply(fa + 3, g, k.alpha2);
+}
+
 double ThreeFingerVolumes::max_volume(int a, int b, int c) const {
   const double* fa = factors_.col(a).data();
   const double* fb = factors_.col(b).data();
   const double* fc = factors_.col(c).data();
   const double scale = fa[12] * fb[12] * fc[12];
   if (!std::isfinite(scale)) return std::numeric_limits<double>::infinity();
-  // The squeezes: d between a and b, e between b and c, g between c and a.
-  const double d[3] = {fb[0] - fa[0], fb[1] - fa[1], fb[2] - fa[2]};
-  const double e[3] = {fc[0] - fb[0], fc[1] - fb[1], fc[2] - fb[2]};
-  const double g[3] = {fa[0] - fc[0], fa[1] - fc[1], fa[2] - fc[2]};
-  // K = [alpha0 beta0 0; 0 beta1 gamma1; alpha2 0 gamma2] (blocks a, b, c of 3 columns). The
-  // signs of K's entries within a row matter, the sign of a whole row does not (|minors|).
-  double alpha0[3], beta0[3], beta1[3], gamma1[3], gamma2[3], alpha2[3];
-  apply(fa + 3, d, alpha0);
-  apply(fb + 3, d, beta0);  // block b of row 0 is -beta0
-  apply(fb + 3, e, beta1);
-  apply(fc + 3, e, gamma1);  // block c of row 1 is -gamma1
-  apply(fc + 3, g, gamma2);
-  apply(fa + 3, g, alpha2);  // block a of row 2 is -alpha2
+  // The signs of K's entries within a row matter, the sign of a whole row does not (|minors|).
+  SqueezeBlocks k;
+  squeeze_blocks(fa, fb, fc, k);
+  const double* alpha0 = k.alpha0;
+  const double* beta0 = k.beta0;
+  const double* beta1 = k.beta1;
+  const double* gamma1 = k.gamma1;
+  const double* gamma2 = k.gamma2;
+  const double* alpha2 = k.alpha2;
   // Two columns in one block: that block's 2 x 2 minor over its two non-zero rows times the one
   // entry of the third column in the remaining row (row 1 for a, row 2 for b, row 0 for c).
   const double row0 = std::max(largest_abs(alpha0), largest_abs(beta0));
@@ -95,6 +114,54 @@ double ThreeFingerVolumes::max_volume(int a, int b, int c) const {
     }
   }
   return best * scale;
+}
+
+std::optional<bool> ThreeFingerVolumes::force_closure(int a, int b, int c, double margin) const {
+  const double* fa = factors_.col(a).data();
+  const double* fb = factors_.col(b).data();
+  const double* fc = factors_.col(c).data();
+  if (!std::isfinite(fa[12] * fb[12] * fc[12])) return std::nullopt;
+  SqueezeBlocks k;
+  squeeze_blocks(fa, fb, fc, k);
+  // The 9 columns of K (in R^3, the squeeze magnitudes t): lambda = K^T t are the edge coefficients.
+  Eigen::Matrix<double, 3, 9> columns;
+  for (int j = 0; j < 3; ++j) {
+    columns.col(j) << k.alpha0[j], 0.0, -k.alpha2[j];
+    columns.col(3 + j) << -k.beta0[j], k.beta1[j], 0.0;
+    columns.col(6 + j) << 0.0, -k.gamma1[j], k.gamma2[j];
+  }
+  // Free coefficients: one column per finger, the best-conditioned such triple.
+  double best = 0.0;
+  int fi = 0, fj = 0, fl = 0;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      for (int l = 0; l < 3; ++l) {
+        const double det = std::abs(k.alpha0[i] * k.beta1[j] * k.gamma2[l] - k.alpha2[i] * k.beta0[j] * k.gamma1[l]);
+        if (det > best) {
+          best = det;
+          fi = i;
+          fj = j;
+          fl = l;
+        }
+      }
+    }
+  }
+  Eigen::Matrix3d free;
+  free << columns.col(fi), columns.col(3 + fj), columns.col(6 + fl);
+  // Relative to the columns' sizes: (nearly) aligned points or a degenerate choice go to the elimination.
+  const double size = free.colwise().norm().prod();
+  if (!(best > 1e-9 * size)) return std::nullopt;
+  const Eigen::Matrix3d inverse = free.inverse();
+  // With lambda_F = free^T t as the free coefficients, lambda_p = (free^-1 k_p)^T lambda_F: the
+  // bound columns are -M lambda_F with M's rows -(free^-1 k_p)^T, the [I | M] form of
+  // has_strictly_positive_dependency.
+  Eigen::Matrix<double, 6, 3> m;
+  int row = 0;
+  for (int q = 0; q < 9; ++q) {
+    if (q == fi || q == 3 + fj || q == 6 + fl) continue;
+    m.row(row++) = -(inverse * columns.col(q)).transpose();
+  }
+  return has_strictly_positive_dependency(m, margin);
 }
 
 }  // namespace gbc

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "grasp/contact_wrenches.h"
@@ -50,6 +51,19 @@ class ThreeFingerVolumes {
   /// a threshold with it falls back to the elimination.
   /// @param a, b, c candidate indices in [0, size()), distinct.
   double max_volume(int a, int b, int c) const;
+
+  /// Whether the three fingers' primitive wrenches are force closure on their own (positively
+  /// span R^6) from the same null space: lambda = K^T t over the squeeze magnitudes t gives every
+  /// zero combination's edge coefficients, so they are closed exactly when some t makes all nine
+  /// positive, i.e. when the three contacts can squeeze each other with every force strictly
+  /// inside its cone. Decided by has_strictly_positive_dependency on K in [I | M] form (free
+  /// coefficients: one edge per finger, the best-conditioned), ~250 flops where the elimination
+  /// costs ~1,000; the same answer as NewForceClosureTest::first_fingers_closure up to the margins.
+  /// @param a, b, c distinct candidate indices in [0, size()).
+  /// @param margin  as for has_strictly_positive_dependency (>= 0).
+  /// @return nullopt (undecided: use the elimination) for a cone narrower than the closed form
+  ///         serves or (nearly) aligned points.
+  std::optional<bool> force_closure(int a, int b, int c, double margin) const;
 
  private:
   // Per candidate one column: p_i (3), N_i E_i^-1 row-major (9), s_i / L (1; +infinity when the

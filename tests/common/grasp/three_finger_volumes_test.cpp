@@ -4,11 +4,13 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "grasp/grasp_candidates.h"
 #include "grasp/grasp_random.h"
+#include "grasp/new_force_closure.h"
 #include "grasp/wrench_determinants.h"
 #include "mesh/mass_properties.h"
 #include "mesh/vertex_normals.h"
@@ -82,6 +84,45 @@ TEST(ThreeFingerVolumes, EqualsTheEliminationsLargestNormalisedVolumeOnEveryFixt
   }
 }
 
+// force_closure decides what the elimination's positive-dependency test decides, on random
+// triples of every fixture shape, narrow to wide cones, and leaves few draws undecided.
+TEST(ThreeFingerVolumes, ForceClosureAgreesWithTheElimination) {
+  for (const Shape& s : fixture_shapes()) {
+    for (const double mu : {0.2, 0.5, 1.5}) {
+      WrenchOptions w;
+      w.mu = mu;
+      w.torque_length = 0.05;
+      const GraspCandidates candidates(s.positions, s.normals, s.com, w);
+      const ThreeFingerVolumes& closed_form = *candidates.three_finger_volumes();
+      const WrenchMatrix& edges = candidates.edge_wrenches();
+      NewForceClosureTest test;
+      WrenchMatrix first(6, 9);
+      GraspRandom rng(5);
+      const auto count = static_cast<std::uint64_t>(candidates.size());
+      int decided = 0, undecided = 0, closed = 0;
+      for (int t = 0; t < 1500; ++t) {
+        const int a = static_cast<int>(rng.index(count)), b = static_cast<int>(rng.index(count)), c = static_cast<int>(rng.index(count));
+        if (a == b || b == c || a == c) continue;
+        first << edges.middleCols(3 * a, 3), edges.middleCols(3 * b, 3), edges.middleCols(3 * c, 3);
+        test.reset(first);
+        if (!test.has_bases()) continue;
+        const std::optional<bool> fast = closed_form.force_closure(a, b, c, 1e-12);
+        if (!fast.has_value()) {
+          ++undecided;
+          continue;
+        }
+        ++decided;
+        closed += *fast;
+        ASSERT_EQ(*fast, test.first_fingers_closure()) << s.name << " mu " << mu << " fingers " << a << " " << b << " " << c;
+      }
+      EXPECT_LT(undecided, decided / 100 + 1) << s.name << " mu " << mu;
+      if (s.name == "sphere") {
+        EXPECT_GT(closed, decided / 10) << "mu " << mu << ": " << closed << " of " << decided << " closed";
+      }
+    }
+  }
+}
+
 TEST(ThreeFingerVolumes, AlignedFingersHaveNoVolume) {
   // Prop. 18: three contacts on one line never give rank 6, whatever their normals.
   Eigen::MatrixXd positions(3, 3), normals(3, 3);
@@ -100,6 +141,7 @@ TEST(ThreeFingerVolumes, NarrowConesAreLeftToTheElimination) {
   w.mu = 1e-6;  // |det| of the unit edges ~2.6 mu^2, below kMinEdgeDeterminant
   const GraspCandidates candidates(sphere.vertices(), normals, Eigen::Vector3d::Zero(), w);
   EXPECT_EQ(candidates.three_finger_volumes()->max_volume(0, 5, 9), std::numeric_limits<double>::infinity());
+  EXPECT_FALSE(candidates.three_finger_volumes()->force_closure(0, 5, 9, 1e-12).has_value());
 }
 
 TEST(ThreeFingerVolumes, NeedsThreeConeEdges) {
