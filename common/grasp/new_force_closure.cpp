@@ -315,6 +315,7 @@ NewForceClosureOutcome NewForceClosureTest::test(const Eigen::Ref<const WrenchMa
   // per finger); one wrench alone goes straight to the Cramer screen, with the facets found so far.
   tested_ += static_cast<int>(gammas.cols());
   if (tested_ > 1) scan_facets(false);
+  else if (facets_.empty()) scan_facets(true);
   const WrenchCombinations& t = determinants_.tables();
   const std::vector<double>& dets = determinants_.determinants();
   const int sixes = static_cast<int>(t.sixes.size());
