@@ -271,6 +271,20 @@ void expand_minors(const WrenchCombinations& t, int first, int last, const doubl
   }
 }
 
+// Applies the row operations of an elimination to the columns of y, in order.
+template <int C>
+void apply_row_operations(const RowOperations& ops, Eigen::Matrix<double, 6, C>& y) {
+  for (int r = 0; r < 6; ++r) {
+    const int pi = ops.swap[static_cast<std::size_t>(r)];
+    if (pi != r) y.row(r).swap(y.row(pi));
+    const double* f = ops.factor.data() + 6 * r;
+    y.row(r) *= f[r];
+    for (int i = 0; i < 6; ++i) {
+      if (i != r) y.row(i) -= f[i] * y.row(r);
+    }
+  }
+}
+
 }  // namespace
 
 void WrenchDeterminants::reset(const Eigen::Ref<const WrenchMatrix>& wrenches) {
@@ -300,6 +314,8 @@ void WrenchDeterminants::reset(const Eigen::Ref<const WrenchMatrix>& wrenches) {
   minors_ready_ = false;
   determinants_ready_ = false;
   rank_factors_ready_ = false;
+  inverse_ready_ = false;
+  coordinate_calls_ = 0;
   max_volume_ = 0.0;
   max_volume_six_ = -1;
   max_volume_ties_ = 0;
@@ -330,19 +346,19 @@ void WrenchDeterminants::reset(const Eigen::Ref<const WrenchMatrix>& wrenches) {
 
 Wrench WrenchDeterminants::pivot_coordinates(const Wrench& x) const {
   if (!full_rank_) return Wrench::Zero();
+  if (inverse_ready_) return inverse_ * x;
   // The elimination's row operations turned the pivot columns A into I: applied to x they give
-  // A^-1 x in ~40 flops, without forming A^-1.
-  Wrench y = x;
-  for (int r = 0; r < 6; ++r) {
-    const int pi = ops_.swap[static_cast<std::size_t>(r)];
-    if (pi != r) std::swap(y(r), y(pi));
-    const double* f = ops_.factor.data() + 6 * r;
-    y(r) *= f[r];
-    const double yr = y(r);
-    for (int i = 0; i < 6; ++i) {
-      if (i != r) y(i) -= f[i] * yr;
-    }
+  // A^-1 x in ~40 flops (a chain of dependent steps). A draw testing one nth finger needs no
+  // more; from the second vector on A^-1 is formed from the same operations (~220 flops), and a
+  // product with it is independent rows.
+  if (++coordinate_calls_ >= 2) {
+    inverse_.setIdentity();
+    apply_row_operations(ops_, inverse_);
+    inverse_ready_ = true;
+    return inverse_ * x;
   }
+  Wrench y = x;
+  apply_row_operations(ops_, y);
   return y;
 }
 

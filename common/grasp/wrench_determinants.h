@@ -142,8 +142,9 @@ class WrenchDeterminants {
   Eigen::Map<const Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor>> pivot_complement() const {
     return {m_.data(), 6, columns() - 6};
   }
-  /// y = A^-1 x: numerators are linear in it (five_coefficients). The elimination's row
-  /// operations applied to x (A^-1 is never formed); zero when the wrenches have rank < 6.
+  /// y = A^-1 x: numerators are linear in it (five_coefficients). The first call applies the
+  /// elimination's row operations to x; later ones multiply by A^-1, formed from them at the
+  /// second call. Zero when the wrenches have rank < 6.
   Wrench pivot_coordinates(const Wrench& x) const;
   /// det[U_T, x] for every five T (x the last column) from y = pivot_coordinates(x), into `out`.
   void numerators_from(const Wrench& y, std::vector<double>& out) const;
@@ -165,6 +166,9 @@ class WrenchDeterminants {
   mutable double force_scale_ = 0.0, torque_scale_ = 0.0;
   mutable bool rank_factors_ready_ = false;
   RowOperations ops_;                // the elimination's steps: A^-1 = their product
+  mutable int coordinate_calls_ = 0;  // pivot_coordinates calls since reset
+  mutable bool inverse_ready_ = false;
+  mutable Eigen::Matrix<double, 6, 6> inverse_ = Eigen::Matrix<double, 6, 6>::Zero();  // A^-1 (from the second call on)
   double pivot_det_ = 0.0;           // det(A)
   bool full_rank_ = false;
   double volume_bound_ = 0.0;
