@@ -77,7 +77,8 @@ planner:                                # HandlePlanOptions (common/pipeline/pla
   quality_threshold: 0                  # Th: re-draw the n-1 fingers while their basis quality is below (0: no constraint, Th0), >= 0
   quality_quantile: 0.75                # in [0, 1): also re-draw the n-1 fingers below this quantile of their quality over quantile_samples sampled draws (the thesis' per-object threshold; 0.9 ~ Th4); 0: off
   quantile_samples: 200                 # draws of the n-1 fingers sampled for quality_quantile, >= 1
-  closed_form_quality: true             # 4 fingers, 3 edges: reject first fingers below quality_threshold in closed form before the elimination (same draws rejected, same grasp; false only to compare)
+  closed_form_quality: true             # 4 fingers, 3 edges: reject first fingers below quality_threshold, and first fingers closed on their own, in closed form before the elimination (same draws rejected, same grasp; false only to compare)
+  force_cone_screen: true               # new test: reject an nth finger whose force the first fingers' cannot balance before the 6-D test, and set their bases up only for one that passes (same distribution of grasps; false only to compare)
   redraw_closed_first: true             # re-draw the n-1 fingers when they are force closure on their own (the thesis draws them 'not in force-closure'; any nth finger would do)
   alpha: 0.9                            # after drawing n-1 fingers: with probability alpha try ONE nth finger, otherwise up to nmax (5.2.2), [0, 1]
   nmax: 0                               # nth fingers tried with the same n-1 fingers in the "many" branch; 0: the number of candidates

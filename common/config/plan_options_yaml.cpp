@@ -71,6 +71,7 @@ void planner_fields(Visitor& v, Config& c) {
   v.number("quality_quantile", p.quality_quantile, NumberRange::between(0.0, false, 1.0, true));
   v.integer("quantile_samples", p.quantile_samples, 1);
   v.boolean("closed_form_quality", p.closed_form_quality);
+  v.boolean("force_cone_screen", p.force_cone_screen);
   v.boolean("redraw_closed_first", p.redraw_closed_first);
   v.number("alpha", p.alpha, NumberRange::between(0.0, false, 1.0, false));
   v.integer("nmax", p.nmax, 0);

@@ -33,7 +33,7 @@ struct PlannerConfig {
 ///   new_test: {nth_wrenches: normal, best_basis_only: false, tolerance: 1e-06,
 ///              basis: {min_hadamard_ratio: 1e-06, max_bases: 0, measure: normalised_volume}}
 ///   hull: {rank_tolerance: 1e-09, tolerance: 1e-09}
-///   quality_threshold, quality_quantile, quantile_samples, closed_form_quality, redraw_closed_first, alpha, nmax, best_of, min_spacing, alignment_tolerance, max_nth_tests,
+///   quality_threshold, quality_quantile, quantile_samples, closed_form_quality, force_cone_screen, redraw_closed_first, alpha, nmax, best_of, min_spacing, alignment_tolerance, max_nth_tests,
 ///   max_first_draws, time_budget_ms, seed, compute_quality   # GraspPlannerOptions, same names
 ///   hand: ""                                               # path to a hand YAML (deploy/hands/)
 ///   approach_directions: 8

@@ -88,6 +88,7 @@ inline void expect_equal(const GraspPlannerOptions& a, const GraspPlannerOptions
   EXPECT_EQ(a.quality_quantile, b.quality_quantile);
   EXPECT_EQ(a.quantile_samples, b.quantile_samples);
   EXPECT_EQ(a.closed_form_quality, b.closed_form_quality);
+  EXPECT_EQ(a.force_cone_screen, b.force_cone_screen);
   EXPECT_EQ(a.redraw_closed_first, b.redraw_closed_first);
   EXPECT_EQ(a.alpha, b.alpha);
   EXPECT_EQ(a.nmax, b.nmax);

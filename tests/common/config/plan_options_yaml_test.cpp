@@ -52,6 +52,7 @@ quality_threshold: 0.01
 quality_quantile: 0.75
 quantile_samples: 50
 closed_form_quality: false
+force_cone_screen: false
 redraw_closed_first: false
 alpha: 0.5
 nmax: 20
@@ -89,6 +90,7 @@ check: {min_hadamard_ratio: 1e-8, negativity: 1e-7, coefficient_tolerance: 1e-5}
   p.quality_quantile = 0.75;
   p.quantile_samples = 50;
   p.closed_form_quality = false;
+  p.force_cone_screen = false;
   p.redraw_closed_first = false;
   p.alpha = 0.5;
   p.nmax = 20;
