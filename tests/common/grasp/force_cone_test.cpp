@@ -9,40 +9,17 @@
 #include <string>
 #include <vector>
 
+#include "contact_fixture_shapes.h"
 #include "grasp/grasp_candidates.h"
 #include "grasp/grasp_random.h"
 #include "grasp/new_force_closure.h"
-#include "mesh/mass_properties.h"
-#include "mesh/vertex_normals.h"
-#include "shapes/named_objects.h"
-#include "shapes/uv_sphere.h"
 
 namespace gbc {
 namespace {
 
 using Forces = Eigen::Matrix<double, 3, Eigen::Dynamic>;
 
-struct Shape {
-  std::string name;
-  Eigen::MatrixXd positions, normals;
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();
-};
-
-std::vector<Shape> fixture_shapes() {
-  std::vector<Shape> shapes;
-  const TriangleMesh sphere = make_uv_sphere(0.05, 20, 40);
-  shapes.push_back({"sphere", sphere.vertices(), compute_vertex_normals(sphere.vertices(), sphere.faces()),
-                    compute_mass_properties(sphere.vertices(), sphere.faces()).centroid});
-  SyntheticObjectOptions small;
-  small.target_vertices = 1500;
-  for (const std::string& name : list_named_objects()) {
-    const SyntheticObject o = make_named_object(name, small);
-    const Eigen::MatrixXd& v = o.mesh.vertices();
-    shapes.push_back({name, v, compute_vertex_normals(v, o.mesh.faces()),
-                      compute_mass_properties(v, o.mesh.faces()).centroid});
-  }
-  return shapes;
-}
+using Shape = ContactFixtureShape;
 
 // Reference: x is outside cone(G) iff some plane through two generators has every generator on
 // one side and x strictly on the other (the facets of a pointed cone in R^3 are such planes).
@@ -163,7 +140,7 @@ TEST(SmallestCapAxis, IsTheCentreOfTheCapThroughTheFarthestDirections) {
 TEST(ForceCone, ExcludesOnlyWhatNoBasisCanProve) {
   WrenchOptions w;
   w.mu = 0.5;
-  for (const Shape& s : fixture_shapes()) {
+  for (const Shape& s : contact_fixture_shapes()) {
     w.torque_length = 0.05;
     const GraspCandidates candidates(s.positions, s.normals, s.com, w);
     const WrenchMatrix& edges = candidates.edge_wrenches();

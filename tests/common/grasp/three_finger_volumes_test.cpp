@@ -8,39 +8,18 @@
 #include <stdexcept>
 #include <string>
 
+#include "contact_fixture_shapes.h"
 #include "grasp/grasp_candidates.h"
 #include "grasp/grasp_random.h"
 #include "grasp/new_force_closure.h"
 #include "grasp/wrench_determinants.h"
-#include "mesh/mass_properties.h"
 #include "mesh/vertex_normals.h"
-#include "shapes/named_objects.h"
 #include "shapes/uv_sphere.h"
 
 namespace gbc {
 namespace {
 
-struct Shape {
-  std::string name;
-  Eigen::MatrixXd positions, normals;
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();
-};
-
-std::vector<Shape> fixture_shapes() {
-  std::vector<Shape> shapes;
-  const TriangleMesh sphere = make_uv_sphere(0.05, 20, 40);
-  shapes.push_back({"sphere", sphere.vertices(), compute_vertex_normals(sphere.vertices(), sphere.faces()),
-                    compute_mass_properties(sphere.vertices(), sphere.faces()).centroid});
-  SyntheticObjectOptions small;
-  small.target_vertices = 1500;
-  for (const std::string& name : list_named_objects()) {
-    const SyntheticObject o = make_named_object(name, small);
-    const Eigen::MatrixXd& v = o.mesh.vertices();
-    shapes.push_back({name, v, compute_vertex_normals(v, o.mesh.faces()),
-                      compute_mass_properties(v, o.mesh.faces()).centroid});
-  }
-  return shapes;
-}
+using Shape = ContactFixtureShape;
 
 // Compares the closed form with the elimination's largest normalised volume on random triples.
 void expect_equals_elimination(const Shape& s, const WrenchOptions& w, const Eigen::Vector3d& com, int triples) {
@@ -68,7 +47,7 @@ void expect_equals_elimination(const Shape& s, const WrenchOptions& w, const Eig
 }
 
 TEST(ThreeFingerVolumes, EqualsTheEliminationsLargestNormalisedVolumeOnEveryFixtureShape) {
-  for (const Shape& s : fixture_shapes()) {
+  for (const Shape& s : contact_fixture_shapes()) {
     for (const double mu : {0.2, 0.5, 1.5}) {
       for (const double length : {0.0, 0.05, 0.3}) {
         WrenchOptions w;
@@ -87,7 +66,7 @@ TEST(ThreeFingerVolumes, EqualsTheEliminationsLargestNormalisedVolumeOnEveryFixt
 // force_closure decides what the elimination's positive-dependency test decides, on random
 // triples of every fixture shape, narrow to wide cones, and leaves few draws undecided.
 TEST(ThreeFingerVolumes, ForceClosureAgreesWithTheElimination) {
-  for (const Shape& s : fixture_shapes()) {
+  for (const Shape& s : contact_fixture_shapes()) {
     for (const double mu : {0.2, 0.5, 1.5}) {
       WrenchOptions w;
       w.mu = mu;
