@@ -275,11 +275,6 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
   const ThreeFingerVolumes* closed_form = o.closed_form_quality && threshold > 0.0 ? volumes : nullptr;
   const double closed_form_below = threshold * (1.0 - 1e-9);
 
-  // Find_Basis and quality(L_basis) (4.5.2) of the drawn n-1 fingers, then the quality threshold
-  // and the re-draw of force-closure first fingers; false when the draw is rejected (counted).
-  // The classic planner needs the determinants only for a threshold and the force-closure check
-  // of the first fingers. Below the threshold reset stops as soon as a bound decides it (the same
-  // for both methods).
   // The force-cone screen (kNew): set up the bases only for an nth finger it lets through. Every
   // draw the set-up would reject is still rejected (first fingers closed on their own positively
   // span the forces too, so the screen lets their first nth finger through), and each nth finger
@@ -294,11 +289,20 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
     ++r.rejected_threshold;
     return true;
   };
+  // Find_Basis and quality(L_basis) (4.5.2) of the drawn n-1 fingers, then the quality threshold
+  // and the re-draw of force-closure first fingers; false when the draw is rejected (counted).
+  // The classic planner needs the determinants only for a threshold and the force-closure check
+  // of the first fingers. Below the threshold reset stops as soon as a bound decides it (the same
+  // for both methods).
+  //
+  // Force-closure first fingers are re-drawn: checked before the nth fingers when testing them
+  // costs more than the check (qhull; every basis, where closed fingers pass many bases), and
+  // only once a grasp is accepted with Best_Basis alone (one solve per nth finger; most draws
+  // reject theirs and are re-drawn anyway, so the grasps found follow the same distribution,
+  // from a different random stream). Three fingers of three edges: the closed form's null space
+  // decides it before the elimination (a third of the sphere's draws are closed and need nothing
+  // else); fingers whose forces lie in an open half-space (a pointed force cone) cannot be.
   auto set_up_bases = [&]() {
-    // Force-closure first fingers are re-drawn (see below). Three fingers of three edges: the
-    // closed form's null space decides it before the elimination (a third of the draws on the
-    // sphere are closed and need nothing else); fingers whose forces lie in an open half-space
-    // (the force cone is pointed) cannot be.
     const bool ask_closure = o.redraw_closed_first && closure_first && !(lazy_bases && forces.pointed());
     std::optional<bool> closed;
     if (ask_closure && closure_volumes != nullptr) {
@@ -317,11 +321,6 @@ GraspPlanResult plan_grasp(const GraspCandidates& candidates, const GraspPlanner
       ++(!test.has_bases() ? r.rejected_geometry : r.rejected_threshold);
       return false;
     }
-    // Force-closure first fingers are re-drawn: checked before the nth fingers when testing
-    // them costs more than the check (qhull; every basis, where closed fingers pass many
-    // bases), and only once a grasp is accepted with Best_Basis alone (one solve per nth
-    // finger; most draws reject theirs and are re-drawn anyway, so the grasps found follow the
-    // same distribution, from a different random stream).
     if (ask_closure && !closed.has_value() && test.first_fingers_closure()) {
       ++r.rejected_closed;
       return false;
