@@ -12,7 +12,9 @@ namespace gbc {
 /// form: the largest normalised volume |det U_S| over the 84 six-subsets S of their 9 unit
 /// primitive wrenches U (what WrenchDeterminants::max_volume gives), in ~250 flops from
 /// per-candidate factors, without eliminating the 6 x 9 matrix (~1,500 flops with the minors).
-/// A planner drawing first fingers below a quality threshold (4.5.2) rejects most draws with it.
+/// A planner drawing first fingers below a quality threshold (4.5.2) rejects most draws with it,
+/// and the same null space says whether the three are force closure on their own
+/// (force_closure), which the planner re-draws.
 ///
 /// Why it holds. Finger i's wrenches are W_i = G_i E_i with E_i the 3 x 3 unit edge forces and
 /// G_i = [I; [p_i - c]x / L], so W = [G_a G_b G_c] diag(E_a, E_b, E_c). The forces of three
