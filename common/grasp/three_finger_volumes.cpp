@@ -1,10 +1,10 @@
 #include "grasp/three_finger_volumes.h"
 
 #include <Eigen/LU>
-#include <optional>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -60,8 +60,6 @@ inline double largest_pair_minor(const double* u, const double* v) {
                    std::abs(u[1] * v[2] - u[2] * v[1])});
 }
 
-}  // namespace
-
 // The blocks of K for candidates a, b, c: row 0 is squeeze a-b, row 1 b-c, row 2 c-a, and
 // K = [alpha0 -beta0 0; 0 beta1 -gamma1; -alpha2 0 gamma2] (blocks a, b, c of 3 columns): finger
 // a's edge coefficients under squeezes t are alpha0 t0 - alpha2 t2, and so on.
@@ -82,6 +80,8 @@ void squeeze_blocks(const double* fa, const double* fb, const double* fc, Squeez
   apply(fa + 3, g, k.alpha2);
 }
 
+}  // namespace
+
 double ThreeFingerVolumes::max_volume(int a, int b, int c) const {
   const double* fa = factors_.col(a).data();
   const double* fb = factors_.col(b).data();
@@ -91,12 +91,7 @@ double ThreeFingerVolumes::max_volume(int a, int b, int c) const {
   // The signs of K's entries within a row matter, the sign of a whole row does not (|minors|).
   SqueezeBlocks k;
   squeeze_blocks(fa, fb, fc, k);
-  const double* alpha0 = k.alpha0;
-  const double* beta0 = k.beta0;
-  const double* beta1 = k.beta1;
-  const double* gamma1 = k.gamma1;
-  const double* gamma2 = k.gamma2;
-  const double* alpha2 = k.alpha2;
+  const auto& [alpha0, beta0, beta1, gamma1, gamma2, alpha2] = k;
   // Two columns in one block: that block's 2 x 2 minor over its two non-zero rows times the one
   // entry of the third column in the remaining row (row 1 for a, row 2 for b, row 0 for c).
   const double row0 = std::max(largest_abs(alpha0), largest_abs(beta0));

@@ -1,7 +1,5 @@
 #include "grasp/wrench_determinants.h"
 
-#include "grasp/wrench_basis.h"
-
 #include <algorithm>
 #include <cmath>
 #include <memory>
