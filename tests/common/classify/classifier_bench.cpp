@@ -5,7 +5,7 @@
 // far on one training order. Prints a markdown table; not a ctest.
 //
 //   classifier_bench [--features FEATURES.csv] [--seeds K] [--variants V] [--save-models DIR]
-//                    [--tools DIR...]
+//                    [--tools DIR...] [--validation-seed S]
 //
 // --features defaults to the committed cache (common/classify/model/training_features.csv); seeds
 // 1..K (default 6); variants 1..V of each held-out object with seed 2024, as the tests (default
@@ -14,6 +14,13 @@
 // HandleClassifier.CommittedModelFindsHeldOutHandlesThroughThePipeline counts). --tools scores the
 // same networks on Workshop Tools Dataset folders as `gbc eval-handle` does (a hit when the
 // surface point nearest to the person's grasp lies on the chosen part), one column per seed.
+// A second held-out table scores the same networks on the generator's own codes (code_parts of
+// the generator's superquadrics): where it is wrong too, the network is, not the segmenter or the
+// fitter. --validation-seed S also codes fresh variants of the twelve training archetypes (archetype
+// seed S, another than the features' own - 1 for the committed cache; through the pipeline as
+// training is; ~80 s) and prints each network's accuracy on them:
+// the error rate within the training distribution, which bounds how often a held-out object of
+// several parts can be right every time.
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -25,6 +32,7 @@
 
 #include "classify/handle_classifier.h"
 #include "classify/mesh_handle.h"
+#include "classify/part_code.h"
 #include "classify/training_archetypes.h"
 #include "classify/training_features.h"
 #include "classify/workshop_tool_grasp.h"
@@ -90,11 +98,61 @@ CodedTool code_tool(std::string dir, const HandleClassifier& any_model) {
   return t;
 }
 
+// The held-out variants coded from the generator's superquadrics (no mesh, no segmentation, no
+// fit), right when the chosen part is the generator's grasped one.
+void print_ground_truth_table(const std::vector<HandleClassifier>& models, int variants) {
+  std::printf("\nSame networks on the generator's codes (code_parts of its superquadrics)\n\n");
+  const int seeds = static_cast<int>(models.size());
+  print_seed_header("object", seeds, {});
+  std::vector<int> totals(static_cast<size_t>(seeds), 0);
+  for (const std::string& name : list_held_out_objects()) {
+    std::vector<LabelledObjectSpec> specs;
+    for (int v = 1; v <= variants; ++v) specs.push_back(make_held_out_object(name, v, 2024));
+    std::printf("| %s |", name.c_str());
+    for (int s = 0; s < seeds; ++s) {
+      int right = 0;
+      for (const LabelledObjectSpec& spec : specs) {
+        right += models[static_cast<size_t>(s)].choose(code_parts(spec.parts)).handle == spec.grasped ? 1 : 0;
+      }
+      totals[static_cast<size_t>(s)] += right;
+      std::printf(" %d |", right);
+    }
+    std::printf("\n");
+  }
+  std::printf("| total |");
+  for (int t : totals) std::printf(" %d |", t);
+  std::printf("\n");
+}
+
+// Fresh variants of the training archetypes (archetype seed `seed`), through the pipeline as the
+// training features are: each network's accuracy, and the variants seed 1's network gets wrong.
+void print_validation(const std::vector<HandleClassifier>& models, std::uint64_t seed) {
+  TrainingFeatureOptions options;
+  options.seed = seed;
+  const TrainingFeatures f = compute_training_features(options);
+  std::printf("\nFresh training-archetype variants (archetype seed %llu: %zu two-part objects, %d segmented, %d fell "
+              "back), right of %zu\n\n",
+              static_cast<unsigned long long>(seed), f.examples.size(), f.segmented, f.fallbacks, f.examples.size());
+  print_seed_header("objects", static_cast<int>(models.size()), {});
+  std::printf("| all |");
+  for (const HandleClassifier& m : models) {
+    int right = 0;
+    for (const TwoPartExample& e : f.examples) right += m.predict(e) == e.grasped ? 1 : 0;
+    std::printf(" %d (%.2f %%) |", right, 100.0 * right / static_cast<double>(f.examples.size()));
+  }
+  std::printf("\n\nseed 1 misses:");
+  for (const TwoPartExample& e : f.examples) {
+    if (models.front().predict(e) != e.grasped) std::printf(" %s/%d", e.category.c_str(), e.variant);
+  }
+  std::printf("\n");
+}
+
 int run(int argc, char** argv) {
   std::string features_path = std::string(GBC_SOURCE_DIR) + "/common/classify/model/training_features.csv";
   std::string save_dir;
   std::vector<std::string> tool_dirs;
   int seeds = 6, variants = 20;
+  long long validation_seed = -1;  // none
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
@@ -106,12 +164,18 @@ int run(int argc, char** argv) {
       variants = std::atoi(argv[++i]);
     } else if (a == "--save-models" && has_value) {
       save_dir = argv[++i];
+    } else if (a == "--validation-seed" && has_value) {
+      validation_seed = std::atoll(argv[++i]);
+      if (validation_seed < 0) {
+        std::fprintf(stderr, "classifier_bench: --validation-seed must be >= 0, got %s\n", argv[i]);
+        return 2;
+      }
     } else if (a == "--tools" && has_value) {
       while (i + 1 < argc && std::strncmp(argv[i + 1], "--", 2) != 0) tool_dirs.emplace_back(argv[++i]);
     } else {
       std::fprintf(stderr,
                    "usage: classifier_bench [--features FEATURES.csv] [--seeds K] [--variants V] "
-                   "[--save-models DIR] [--tools DIR...]\n");
+                   "[--save-models DIR] [--tools DIR...] [--validation-seed S]\n");
       return 2;
     }
   }
@@ -171,6 +235,8 @@ int run(int argc, char** argv) {
     if (chosen != o.grasped) std::printf(" %s/%d (chose generator part %d)", o.name.c_str(), o.variant, chosen);
   }
   std::printf("\n");
+  print_ground_truth_table(models, variants);
+  if (validation_seed >= 0) print_validation(models, static_cast<std::uint64_t>(validation_seed));
   if (tool_dirs.empty()) return 0;
   std::vector<CodedTool> tools;
   for (const std::string& dir : tool_dirs) tools.push_back(code_tool(dir, models.front()));

@@ -232,8 +232,13 @@ TEST(HandleClassifier, CommittedModelFindsHeldOutHandlesThroughThePipeline) {
 }
 
 // Not yet through the pipeline (committed model): champagne flute 19 / 20, claw hammer 18.
-// Segmentation alone loses flute 12 (its stem merged); the network picks a claw hammer's head
-// (13, head and claw one part) and a claw (20). Before a match was judged as the two-part object
+// Segmentation alone loses flute 12 (its stem merged: the patch features' samples, a third of the
+// radius apart, leave a gap in the junction band round the thin stem; finer samples close it but
+// change the Princeton scores and every training feature); the network picks a claw hammer's head
+// (13, head and claw one part) and its claw (20, whose handle loses to its head as well: on the
+// generator's codes the committed model calls the plain two-part hammer of variant 20 wrong,
+// -0.16 - a within-training-distribution error, 0.35-0.58 % of fresh training-archetype variants;
+// `classifier_bench --validation-seed 2`). Before a match was judged as the two-part object
 // of its parts (HandleClassifier::match_preference): knife with bolster 19 (its bolster beat the
 // handle in 20). Before a stem fitted across
 // kept its round section when turned (part_model.cpp): flute 18 (its bowl won in 3); before the
