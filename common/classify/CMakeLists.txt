@@ -6,6 +6,7 @@ target_sources(gbc_common PRIVATE
   handle_classifier.cpp
   part_model.cpp
   mesh_handle.cpp
+  tournament_summary.cpp
   workshop_tool_grasp.cpp
 )
 # OpenCV's ml module (cv::ml::ANN_MLP). Debian's libopencv-ml-dev ships no OpenCVConfig.cmake

@@ -40,7 +40,7 @@ struct TournamentMatch {
   int a = 0;             ///< the current winner (the earlier part)
   int b = 0;             ///< the challenger
   int winner = 0;        ///< a or b
-  double margin = 0.0;   ///< |match_preference(a, b)|, in [0, 1]: how clear it was
+  double margin = 0.0;   ///< |match_preference(a, b)|, about [0, 1] (outputs reach ~1.05): how clear it was
 };
 
 /// The classifier's answer for one object.

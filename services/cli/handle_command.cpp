@@ -8,6 +8,7 @@
 
 #include "classify/handle_classifier.h"
 #include "classify/mesh_handle.h"
+#include "classify/tournament_summary.h"
 #include "command_line.h"
 #include "dds/installed_file.h"
 #include "exit_status.h"
@@ -154,6 +155,7 @@ int run_handle(const std::vector<std::string>& args) {
     for (int k = 0; k < kPartCodeSize; ++k) std::printf(" %.3f", h.codes(k, i));
     std::printf("%s\n", i == h.choice.handle ? "   <- handle" : "");
   }
+  if (const std::string tournament = describe_tournament(h.choice); !tournament.empty()) std::cout << tournament << "\n";
   if (cmd.has_option("--out")) std::cout << "wrote " << cmd.option("--out") << "\n";
   return kExitOk;
 }

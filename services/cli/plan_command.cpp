@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "classify/handle_classifier.h"
+#include "classify/tournament_summary.h"
 #include "command_line.h"
 #include "dds/grasp_result_convert.h"
 #include "dds/installed_file.h"
@@ -234,6 +235,7 @@ int run_plan(const std::vector<std::string>& args) {
                 h.choice.scores[static_cast<size_t>(i)], i == handle ? "   <- handle" : "");
   }
   if (handle >= 0) {
+    if (const std::string tournament = describe_tournament(h.choice); !tournament.empty()) std::cout << tournament << "\n";
     std::cout << "handle: part " << handle << " (score " << h.choice.scores[static_cast<size_t>(handle)] << ", model "
               << h.choice.model_version << "), axis through " << vtext(r.handle_axis.point * out_scale) << " along "
               << vtext(r.handle_axis.direction.normalized(), "%.3f") << ", " << r.candidate_vertices.size()

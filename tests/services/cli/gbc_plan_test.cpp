@@ -82,12 +82,25 @@ std::string GbcPlan::model_, GbcPlan::mug_, GbcPlan::model_error_;
 
 Eigen::Vector3d vec(const nlohmann::json& a) { return {a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()}; }
 
+// gbc handle's text lists the parts and the tournament that chose among them (one match for the
+// mug's two parts, with its margin).
+TEST_F(GbcPlan, HandleTextListsThePartsAndTheTournament) {
+  const CommandOutput handle = run_gbc("handle '" + mug_ + "' --model '" + model_ + "'");
+  ASSERT_EQ(handle.status, 0) << handle.out << handle.err;
+  EXPECT_NE(handle.out.find("2 part(s)"), std::string::npos) << handle.out;
+  EXPECT_NE(handle.out.find("<- handle"), std::string::npos) << handle.out;
+  const size_t at = handle.out.find("tournament: 0 v 1 -> ");
+  ASSERT_NE(at, std::string::npos) << handle.out;
+  EXPECT_NE(handle.out.find("(by ", at), std::string::npos) << handle.out;
+}
+
 TEST_F(GbcPlan, MugGivesACertifiedGraspOnTheHandle) {
   const std::string json_path = (suite_dir() / "mug_plan.json").string();
   const CommandOutput plan = run_gbc("plan '" + mug_ + "' --model '" + model_ + "' --json '" + json_path + "'");
   ASSERT_EQ(plan.status, 0) << plan.out << plan.err;
   EXPECT_NE(plan.out.find("status: OK"), std::string::npos) << plan.out;
   EXPECT_NE(plan.out.find("<- handle"), std::string::npos) << plan.out;
+  EXPECT_NE(plan.out.find("tournament: 0 v 1 -> "), std::string::npos) << plan.out;
   EXPECT_NE(plan.out.find("verified"), std::string::npos) << plan.out;
   EXPECT_NE(plan.err.find("segmentation"), std::string::npos) << "progress on stderr: " << plan.err;
 

@@ -1,0 +1,51 @@
+#include "classify/tournament_summary.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+
+namespace gbc {
+
+namespace {
+
+std::string format(const char* pattern, int a, int b, int c, double x) {
+  char buffer[128];
+  std::snprintf(buffer, sizeof buffer, pattern, a, b, c, x);
+  return buffer;
+}
+
+}  // namespace
+
+std::string describe_tournament(const HandleChoice& choice) {
+  const int parts = static_cast<int>(choice.scores.size());
+  auto check = [&](int part, const char* what) {
+    if (part < 0 || part >= parts) {
+      throw std::invalid_argument("describe_tournament: " + std::string(what) + " " + std::to_string(part) +
+                                  " is not one of the " + std::to_string(parts) + " scored parts");
+    }
+  };
+  check(choice.handle, "handle");
+  if (choice.matches.empty()) return "";
+  std::string text = "tournament:";
+  for (size_t i = 0; i < choice.matches.size(); ++i) {
+    const TournamentMatch& m = choice.matches[i];
+    check(m.a, "match part");
+    check(m.b, "match part");
+    check(m.winner, "match winner");
+    text += format(i == 0 ? " %d v %d -> %d (by %.3f" : ", %d v %d -> %d (by %.3f", m.a, m.b, m.winner, m.margin);
+    text += m.margin < kCloseMatchMargin ? ", close)" : ")";
+  }
+  const auto best = std::max_element(choice.scores.begin(), choice.scores.end());
+  const int top = static_cast<int>(best - choice.scores.begin());
+  if (choice.scores[static_cast<size_t>(choice.handle)] < *best) {
+    char buffer[256];
+    std::snprintf(buffer, sizeof buffer,
+                  "\nnote: part %d has the highest score (%.3f, part %d %.3f): the pairwise preferences are not "
+                  "transitive here, so the tournament's order (parts by decreasing area) decided",
+                  top, *best, choice.handle, choice.scores[static_cast<size_t>(choice.handle)]);
+    text += buffer;
+  }
+  return text;
+}
+
+}  // namespace gbc
