@@ -48,4 +48,15 @@ std::string describe_tournament(const HandleChoice& choice) {
   return text;
 }
 
+std::optional<TournamentMatch> match_lost_by(const HandleChoice& choice, int part) {
+  if (part < 0 || part >= static_cast<int>(choice.scores.size())) {
+    throw std::invalid_argument("match_lost_by: part " + std::to_string(part) + " is not one of the " +
+                                std::to_string(choice.scores.size()) + " scored parts");
+  }
+  for (const TournamentMatch& m : choice.matches) {
+    if ((m.a == part || m.b == part) && m.winner != part) return m;
+  }
+  return std::nullopt;
+}
+
 }  // namespace gbc

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "classify/handle_classifier.h"
@@ -18,5 +19,10 @@ constexpr double kCloseMatchMargin = 0.05;
 /// No trailing newline.
 /// @throws std::invalid_argument if the choice's handle or a match names a part outside its scores.
 std::string describe_tournament(const HandleChoice& choice);
+
+/// The match in which `part` was knocked out of the tournament (it played and did not win), or
+/// nullopt when it won the tournament or never lost (e.g. the only part).
+/// @throws std::invalid_argument if part is not one of the choice's scored parts.
+std::optional<TournamentMatch> match_lost_by(const HandleChoice& choice, int part);
 
 }  // namespace gbc

@@ -2,9 +2,12 @@
 #include <cstdio>
 #include <iostream>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "classify/handle_classifier.h"
 #include "classify/mesh_handle.h"
+#include "classify/tournament_summary.h"
 #include "classify/workshop_tool_grasp.h"
 #include "command_line.h"
 #include "dds/installed_file.h"
@@ -44,6 +47,7 @@ int run_eval_handle(const std::vector<std::string>& args) {
     return kExitInternalError;
   }
   int hits = 0, tools = 0, status = kExitOk;
+  std::vector<std::string> why_missed;  // one line per miss, printed under the table
   if (!cmd.flag("--json")) {
     std::printf("%-20s %7s %6s %7s %6s %10s %6s %7s %s\n", "tool", "faces", "parts", "handle", "score", "grasp_part",
                 "dist", "seconds", "result");
@@ -68,13 +72,36 @@ int run_eval_handle(const std::vector<std::string>& args) {
       ++tools;
       const double seconds = seg_seconds + h.seconds_fitting + h.seconds_classification;
       const double dist_mm = 1000.0 * near.distance;
+      // Where the part under the person's grasp left the tournament (a miss), and by how much.
+      TournamentMatch lost;  // meaningful when grasp_part_lost
+      bool grasp_part_lost = false;
+      if (grasp_part >= 0) {
+        if (const std::optional<TournamentMatch> m = match_lost_by(h.choice, grasp_part)) {
+          lost = *m;
+          grasp_part_lost = true;
+        }
+      }
       if (cmd.flag("--json")) {
+        std::string lost_json = "null";
+        if (grasp_part_lost) {
+          char buffer[96];
+          std::snprintf(buffer, sizeof buffer, "{\"to\": %d, \"margin\": %.4f}", lost.winner, lost.margin);
+          lost_json = buffer;
+        }
         std::printf("{\"tool\": \"%s\", \"faces\": %ld, \"parts\": %d, \"handle\": %d, \"score\": %.4f, "
-                    "\"grasp_part\": %d, \"grasp_distance_mm\": %.2f, \"seconds\": %.2f, \"hit\": %s}\n",
+                    "\"grasp_part\": %d, \"grasp_distance_mm\": %.2f, \"seconds\": %.2f, \"hit\": %s, "
+                    "\"grasp_part_lost\": %s}\n",
                     name.c_str(), static_cast<long>(loaded.mesh.num_faces()), h.segmentation.num_parts(),
                     h.choice.handle, h.choice.scores[static_cast<size_t>(h.choice.handle)], grasp_part, dist_mm,
-                    seconds, hit ? "true" : "false");
+                    seconds, hit ? "true" : "false", lost_json.c_str());
       } else {
+        if (grasp_part_lost) {
+          char buffer[192];
+          std::snprintf(buffer, sizeof buffer, "%s: part %d, under the grasp, lost to part %d by %.3f%s; chosen: part %d",
+                        name.c_str(), grasp_part, lost.winner, lost.margin,
+                        lost.margin < kCloseMatchMargin ? " (close)" : "", h.choice.handle);
+          why_missed.emplace_back(buffer);
+        }
         std::printf("%-20s %7ld %6d %7d %6.3f %10d %6.1f %7.1f %s\n", name.c_str(),
                     static_cast<long>(loaded.mesh.num_faces()), h.segmentation.num_parts(), h.choice.handle,
                     h.choice.scores[static_cast<size_t>(h.choice.handle)], grasp_part, dist_mm, seconds,
@@ -86,7 +113,10 @@ int run_eval_handle(const std::vector<std::string>& args) {
       status = kExitInternalError;
     }
   }
-  if (!cmd.flag("--json")) std::printf("hits: %d / %d\n", hits, tools);
+  if (!cmd.flag("--json")) {
+    std::printf("hits: %d / %d\n", hits, tools);
+    for (const std::string& line : why_missed) std::printf("%s\n", line.c_str());
+  }
   return status;
 }
 

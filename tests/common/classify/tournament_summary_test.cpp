@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -57,6 +58,27 @@ TEST(DescribeTournament, RefusesPartsOutsideTheScores) {
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("match part 2"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MatchLostBy, NamesTheMatchThatKnockedAPartOut) {
+  const HandleChoice c =
+      choice_of(3, {0.451, 0.813, 0.401, 0.334}, {{0, 1, 0, 0.014}, {0, 2, 0, 0.641}, {0, 3, 3, 0.949}});
+  const std::optional<TournamentMatch> handle = match_lost_by(c, 1);
+  ASSERT_TRUE(handle.has_value());
+  EXPECT_EQ(handle->a, 0);
+  EXPECT_EQ(handle->winner, 0);
+  EXPECT_DOUBLE_EQ(handle->margin, 0.014);
+  const std::optional<TournamentMatch> blade = match_lost_by(c, 0);
+  ASSERT_TRUE(blade.has_value());
+  EXPECT_EQ(blade->b, 3);
+  EXPECT_FALSE(match_lost_by(c, 3).has_value());  // the winner
+  EXPECT_FALSE(match_lost_by(choice_of(0, {1.0}, {}), 0).has_value());
+  try {
+    match_lost_by(c, 4);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("part 4 is not one of the 4 scored parts"), std::string::npos) << e.what();
   }
 }
 

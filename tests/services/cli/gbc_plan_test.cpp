@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -152,6 +153,39 @@ TEST_F(GbcPlan, MugGivesACertifiedGraspOnTheHandle) {
   for (const char* stage : {"load", "segmentation", "fitting", "classification", "planning", "verification", "total"}) {
     EXPECT_TRUE(j["timings_ms"].contains(stage)) << stage;
   }
+}
+
+// Issue 5's bar on the six workshop tools (when ../shared has them) with the committed model: the
+// surface point nearest to the person's grasp lies on the chosen part on at least five; every
+// miss says which match knocked the grasped part out and by how much.
+TEST_F(GbcPlan, EvalHandleFindsTheGraspedPartOnFiveWorkshopToolsAndExplainsTheMisses) {
+  const fs::path tools = fs::path(GBC_SHARED_DIR) / "data" / "workshop-tools";
+  if (!fs::is_directory(tools)) GTEST_SKIP() << "no " << tools;
+  if (model_ != GBC_DEFAULT_HANDLE_MODEL) GTEST_SKIP() << "no committed model";
+  std::string dirs;
+  int seen = 0;
+  for (const char* tool : {"Adjustable_Wrench", "File", "Hammer", "Pliers", "Rubber_Mallet", "Screwdriver"}) {
+    if (!fs::exists(tools / tool / "mesh.ply")) continue;
+    dirs += " '" + (tools / tool).string() + "'";
+    ++seen;
+  }
+  if (seen < 6) GTEST_SKIP() << "only " << seen << " of the six tools in " << tools;
+  const CommandOutput eval = run_gbc("eval-handle" + dirs + " --model '" + model_ + "'");
+  ASSERT_EQ(eval.status, 0) << eval.out << eval.err;
+  int hits = -1, total = -1;
+  const size_t at = eval.out.find("hits: ");
+  ASSERT_NE(at, std::string::npos) << eval.out;
+  ASSERT_EQ(std::sscanf(eval.out.c_str() + at, "hits: %d / %d", &hits, &total), 2) << eval.out;
+  EXPECT_EQ(total, 6);
+  EXPECT_GE(hits, 5) << eval.out;
+  int misses = 0, explained = 0;
+  for (size_t p = eval.out.find(" miss\n"); p != std::string::npos; p = eval.out.find(" miss\n", p + 1)) ++misses;
+  for (size_t p = eval.out.find(", under the grasp, lost to part "); p != std::string::npos;
+       p = eval.out.find(", under the grasp, lost to part ", p + 1)) {
+    ++explained;
+  }
+  EXPECT_EQ(misses, total - hits) << eval.out;
+  EXPECT_EQ(explained, misses) << eval.out;
 }
 
 // The six workshop tools (when ../shared has them): a certified grasp with free fingertips on
