@@ -254,6 +254,16 @@ TEST(HandleClassifier, DISABLED_CommittedModelFindsHeldOutHandlesThroughThePipel
   }
 }
 
+// Until the open cases above are met, they may not fall below today's level (committed model,
+// through the pipeline): champagne flute 19 / 20, claw hammer 18 / 20. A guard, not the bar: the
+// disabled test above is issue 5's "every time".
+TEST(HandleClassifier, CommittedModelKeepsTheOpenHeldOutCasesAtTheirLevel) {
+  const HandleClassifier* model = committed_model();
+  if (model == nullptr) GTEST_SKIP() << "no committed model";
+  EXPECT_GE(held_out_right_through_pipeline(*model, "champagne_flute"), 19);
+  EXPECT_GE(held_out_right_through_pipeline(*model, "claw_hammer"), 18);
+}
+
 // The committed model (if present) is what `gbc train --seed 1` makes from the committed
 // feature cache: retraining from the cached features reproduces its predictions.
 TEST(HandleClassifier, CommittedModelIsReproducible) {
