@@ -1,6 +1,7 @@
 // gbc eval-handle: does the chosen handle contain the point where a person grasps the tool?
 #include <cstdio>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -82,25 +83,25 @@ int run_eval_handle(const std::vector<std::string>& args) {
         }
       }
       if (cmd.flag("--json")) {
-        std::string lost_json = "null";
-        if (grasp_part_lost) {
-          char buffer[96];
-          std::snprintf(buffer, sizeof buffer, "{\"to\": %d, \"margin\": %.4f}", lost.winner, lost.margin);
-          lost_json = buffer;
-        }
-        std::printf("{\"tool\": \"%s\", \"faces\": %ld, \"parts\": %d, \"handle\": %d, \"score\": %.4f, "
-                    "\"grasp_part\": %d, \"grasp_distance_mm\": %.2f, \"seconds\": %.2f, \"hit\": %s, "
-                    "\"grasp_part_lost\": %s}\n",
-                    name.c_str(), static_cast<long>(loaded.mesh.num_faces()), h.segmentation.num_parts(),
-                    h.choice.handle, h.choice.scores[static_cast<size_t>(h.choice.handle)], grasp_part, dist_mm,
-                    seconds, hit ? "true" : "false", lost_json.c_str());
+        nlohmann::json j;  // one object per line; the library escapes the tool's name
+        j["tool"] = name;
+        j["faces"] = loaded.mesh.num_faces();
+        j["parts"] = h.segmentation.num_parts();
+        j["handle"] = h.choice.handle;
+        j["score"] = h.choice.scores[static_cast<size_t>(h.choice.handle)];
+        j["grasp_part"] = grasp_part;
+        j["grasp_distance_mm"] = dist_mm;
+        j["seconds"] = seconds;
+        j["hit"] = hit;
+        j["grasp_part_lost"] = grasp_part_lost ? nlohmann::json{{"to", lost.winner}, {"margin", lost.margin}} : nlohmann::json();
+        std::printf("%s\n", j.dump().c_str());
       } else {
         if (grasp_part_lost) {
-          char buffer[192];
-          std::snprintf(buffer, sizeof buffer, "%s: part %d, under the grasp, lost to part %d by %.3f%s; chosen: part %d",
-                        name.c_str(), grasp_part, lost.winner, lost.margin,
-                        lost.margin < kCloseMatchMargin ? " (close)" : "", h.choice.handle);
-          why_missed.emplace_back(buffer);
+          char buffer[160];  // numbers only: the tool's name may be any length
+          std::snprintf(buffer, sizeof buffer, ": part %d, under the grasp, lost to part %d by %.3f%s; chosen: part %d",
+                        grasp_part, lost.winner, lost.margin, lost.margin < kCloseMatchMargin ? " (close)" : "",
+                        h.choice.handle);
+          why_missed.push_back(name + buffer);
         }
         std::printf("%-20s %7ld %6d %7d %6.3f %10d %6.1f %7.1f %s\n", name.c_str(),
                     static_cast<long>(loaded.mesh.num_faces()), h.segmentation.num_parts(), h.choice.handle,

@@ -186,6 +186,20 @@ TEST_F(GbcPlan, EvalHandleFindsTheGraspedPartOnFiveWorkshopToolsAndExplainsTheMi
   }
   EXPECT_EQ(misses, total - hits) << eval.out;
   EXPECT_EQ(explained, misses) << eval.out;
+
+  // The JSON lines say the same, one object per tool.
+  const CommandOutput json = run_gbc("eval-handle" + dirs + " --model '" + model_ + "' --json");
+  ASSERT_EQ(json.status, 0) << json.err;
+  std::istringstream lines(json.out);
+  int objects = 0, json_hits = 0;
+  for (std::string line; std::getline(lines, line);) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    ++objects;
+    json_hits += j.at("hit").get<bool>() ? 1 : 0;
+    EXPECT_EQ(j.at("grasp_part_lost").is_null(), j.at("hit").get<bool>()) << line;
+  }
+  EXPECT_EQ(objects, 6);
+  EXPECT_EQ(json_hits, hits);
 }
 
 // The six workshop tools (when ../shared has them): a certified grasp with free fingertips on
