@@ -3,10 +3,20 @@
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
+#include <string>
 
 namespace gbc {
 
 namespace {
+
+// Throws unless `part` indexes one of the choice's scored parts; `what` names it for the message.
+void check_part(const HandleChoice& choice, int part, const char* who, const char* what) {
+  const int parts = static_cast<int>(choice.scores.size());
+  if (part < 0 || part >= parts) {
+    throw std::invalid_argument(std::string(who) + ": " + what + " " + std::to_string(part) + " is not one of the " +
+                                std::to_string(parts) + " scored parts");
+  }
+}
 
 std::string format(const char* pattern, int a, int b, int c, double x) {
   char buffer[128];
@@ -17,13 +27,7 @@ std::string format(const char* pattern, int a, int b, int c, double x) {
 }  // namespace
 
 std::string describe_tournament(const HandleChoice& choice) {
-  const int parts = static_cast<int>(choice.scores.size());
-  auto check = [&](int part, const char* what) {
-    if (part < 0 || part >= parts) {
-      throw std::invalid_argument("describe_tournament: " + std::string(what) + " " + std::to_string(part) +
-                                  " is not one of the " + std::to_string(parts) + " scored parts");
-    }
-  };
+  auto check = [&](int part, const char* what) { check_part(choice, part, "describe_tournament", what); };
   check(choice.handle, "handle");
   if (choice.matches.empty()) return "";
   std::string text = "tournament:";
@@ -49,10 +53,7 @@ std::string describe_tournament(const HandleChoice& choice) {
 }
 
 std::optional<TournamentMatch> match_lost_by(const HandleChoice& choice, int part) {
-  if (part < 0 || part >= static_cast<int>(choice.scores.size())) {
-    throw std::invalid_argument("match_lost_by: part " + std::to_string(part) + " is not one of the " +
-                                std::to_string(choice.scores.size()) + " scored parts");
-  }
+  check_part(choice, part, "match_lost_by", "part");
   for (const TournamentMatch& m : choice.matches) {
     if ((m.a == part || m.b == part) && m.winner != part) return m;
   }

@@ -74,14 +74,7 @@ int run_eval_handle(const std::vector<std::string>& args) {
       const double seconds = seg_seconds + h.seconds_fitting + h.seconds_classification;
       const double dist_mm = 1000.0 * near.distance;
       // Where the part under the person's grasp left the tournament (a miss), and by how much.
-      TournamentMatch lost;  // meaningful when grasp_part_lost
-      bool grasp_part_lost = false;
-      if (grasp_part >= 0) {
-        if (const std::optional<TournamentMatch> m = match_lost_by(h.choice, grasp_part)) {
-          lost = *m;
-          grasp_part_lost = true;
-        }
-      }
+      const std::optional<TournamentMatch> lost = match_lost_by(h.choice, grasp_part);
       if (cmd.flag("--json")) {
         nlohmann::json j;  // one object per line; the library escapes the tool's name
         j["tool"] = name;
@@ -93,13 +86,13 @@ int run_eval_handle(const std::vector<std::string>& args) {
         j["grasp_distance_mm"] = dist_mm;
         j["seconds"] = seconds;
         j["hit"] = hit;
-        j["grasp_part_lost"] = grasp_part_lost ? nlohmann::json{{"to", lost.winner}, {"margin", lost.margin}} : nlohmann::json();
+        j["grasp_part_lost"] = lost ? nlohmann::json{{"to", lost->winner}, {"margin", lost->margin}} : nlohmann::json();
         std::printf("%s\n", j.dump().c_str());
       } else {
-        if (grasp_part_lost) {
+        if (lost) {
           char buffer[160];  // numbers only: the tool's name may be any length
           std::snprintf(buffer, sizeof buffer, ": part %d, under the grasp, lost to part %d by %.3f%s; chosen: part %d",
-                        grasp_part, lost.winner, lost.margin, lost.margin < kCloseMatchMargin ? " (close)" : "",
+                        grasp_part, lost->winner, lost->margin, lost->margin < kCloseMatchMargin ? " (close)" : "",
                         h.choice.handle);
           why_missed.push_back(name + buffer);
         }

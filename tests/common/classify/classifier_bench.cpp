@@ -51,6 +51,7 @@ struct CodedObject {
   Eigen::MatrixXd codes;       // 8 x S
   std::vector<int> label;      // per segmented part: the generator label most of its vertices carry
   int grasped = 0;             // the generator's grasped label
+  Eigen::MatrixXd generator_codes;  // 8 x (generator parts): code_parts of the generator's superquadrics
 };
 
 CodedObject code_held_out(const std::string& name, int variant, const HandleClassifier& any_model) {
@@ -62,6 +63,7 @@ CodedObject code_held_out(const std::string& name, int variant, const HandleClas
   c.variant = variant;
   c.codes = h.codes;
   c.grasped = s.grasped;
+  c.generator_codes = code_parts(s.parts);
   c.label = gbc_test::majority_labels(h.segmentation.vertex_labels, o.vertex_labels, static_cast<int>(h.codes.cols()));
   return c;
 }
@@ -99,20 +101,19 @@ CodedTool code_tool(std::string dir, const HandleClassifier& any_model) {
 }
 
 // The held-out variants coded from the generator's superquadrics (no mesh, no segmentation, no
-// fit), right when the chosen part is the generator's grasped one.
-void print_ground_truth_table(const std::vector<HandleClassifier>& models, int variants) {
+// fit), right when the chosen part is the generator's grasped one (its columns are the
+// generator's parts in order).
+void print_ground_truth_table(const std::vector<HandleClassifier>& models, const std::vector<CodedObject>& objects) {
   std::printf("\nSame networks on the generator's codes (code_parts of its superquadrics)\n\n");
   const int seeds = static_cast<int>(models.size());
   print_seed_header("object", seeds, {});
   std::vector<int> totals(static_cast<size_t>(seeds), 0);
   for (const std::string& name : list_held_out_objects()) {
-    std::vector<LabelledObjectSpec> specs;
-    for (int v = 1; v <= variants; ++v) specs.push_back(make_held_out_object(name, v, 2024));
     std::printf("| %s |", name.c_str());
     for (int s = 0; s < seeds; ++s) {
       int right = 0;
-      for (const LabelledObjectSpec& spec : specs) {
-        right += models[static_cast<size_t>(s)].choose(code_parts(spec.parts)).handle == spec.grasped ? 1 : 0;
+      for (const CodedObject& o : objects) {
+        if (o.name == name) right += models[static_cast<size_t>(s)].choose(o.generator_codes).handle == o.grasped ? 1 : 0;
       }
       totals[static_cast<size_t>(s)] += right;
       std::printf(" %d |", right);
@@ -235,7 +236,7 @@ int run(int argc, char** argv) {
     if (chosen != o.grasped) std::printf(" %s/%d (chose generator part %d)", o.name.c_str(), o.variant, chosen);
   }
   std::printf("\n");
-  print_ground_truth_table(models, variants);
+  print_ground_truth_table(models, objects);
   if (validation_seed >= 0) print_validation(models, static_cast<std::uint64_t>(validation_seed));
   if (tool_dirs.empty()) return 0;
   std::vector<CodedTool> tools;
