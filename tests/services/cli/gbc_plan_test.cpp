@@ -8,13 +8,17 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "grasp/contact.h"
 #include "grasp/force_closure_certificate.h"
@@ -93,6 +97,79 @@ TEST_F(GbcPlan, HandleTextListsThePartsAndTheTournament) {
   const size_t at = handle.out.find("tournament: 0 v 1 -> ");
   ASSERT_NE(at, std::string::npos) << handle.out;
   EXPECT_NE(handle.out.find("(by ", at), std::string::npos) << handle.out;
+}
+
+// The per-face `label` and `handle` of the binary PLY `gbc handle --out` writes (its header names
+// them after the face's vertex list: uchar count, 3 int indices, int label, uchar handle).
+struct HandlePly {
+  long vertices = -1, faces = -1;
+  std::vector<int> label, handle;
+};
+
+HandlePly read_handle_ply(const fs::path& path) {
+  const std::string bytes = read_text(path);
+  HandlePly p;
+  const size_t end = bytes.find("end_header\n");
+  if (end == std::string::npos) return p;
+  std::istringstream header(bytes.substr(0, end));
+  for (std::string line; std::getline(header, line);) {
+    if (line.rfind("element vertex ", 0) == 0) p.vertices = std::stol(line.substr(15));
+    if (line.rfind("element face ", 0) == 0) p.faces = std::stol(line.substr(13));
+  }
+  const std::string want = "property list uchar int vertex_indices\nproperty int label\nproperty uchar handle\n";
+  if (bytes.find(want) == std::string::npos || p.vertices < 0 || p.faces < 0) return p;
+  const size_t face_record = 1 + 3 * 4 + 4 + 1;
+  size_t at = end + 11 + static_cast<size_t>(p.vertices) * 12;
+  if (bytes.size() != at + static_cast<size_t>(p.faces) * face_record) return p;
+  for (long i = 0; i < p.faces; ++i, at += face_record) {
+    std::int32_t label = 0;
+    std::memcpy(&label, bytes.data() + at + 13, 4);
+    p.label.push_back(label);
+    p.handle.push_back(static_cast<unsigned char>(bytes[at + 17]));
+  }
+  return p;
+}
+
+// gbc handle --out: the input mesh in its own units and frame (the workshop File is in mm) with a
+// `label` per face and `handle` 1 exactly on the chosen part's faces.
+TEST_F(GbcPlan, HandleOutWritesTheMeshInItsUnitsWithPartAndHandleFaceProperties) {
+  std::vector<std::pair<fs::path, std::string>> inputs = {{mug_, ""}};
+  const fs::path file = fs::path(GBC_SHARED_DIR) / "data" / "workshop-tools" / "File" / "mesh.ply";
+  if (fs::exists(file)) inputs.emplace_back(file, " --units mm");
+  for (const auto& [mesh, units] : inputs) {
+    const fs::path out = suite_dir() / (mesh.stem().string() + mesh.parent_path().filename().string() + "_parts.ply");
+    const CommandOutput json = run_gbc("handle '" + mesh.string() + "' --model '" + model_ + "'" + units + " --json");
+    ASSERT_EQ(json.status, 0) << json.err;
+    const nlohmann::json j = nlohmann::json::parse(json.out);
+    const int handle = j.at("handle").get<int>();
+    const int parts = static_cast<int>(j.at("parts").size());
+    const CommandOutput written =
+        run_gbc("handle '" + mesh.string() + "' --model '" + model_ + "'" + units + " --out '" + out.string() + "'");
+    ASSERT_EQ(written.status, 0) << written.err;
+    EXPECT_NE(written.out.find("wrote " + out.string()), std::string::npos) << written.out;
+
+    // Same vertices, faces and bounding box as the input, read the same way (units and frame kept).
+    const nlohmann::json in = nlohmann::json::parse(run_gbc("inspect '" + mesh.string() + "'" + units + " --json").out);
+    const nlohmann::json back = nlohmann::json::parse(run_gbc("inspect '" + out.string() + "'" + units + " --json").out);
+    EXPECT_EQ(back.at("vertices"), in.at("vertices")) << mesh;
+    EXPECT_EQ(back.at("faces"), in.at("faces")) << mesh;
+    for (const char* corner : {"bbox_min", "bbox_max"}) {
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(back.at(corner).at(k).get<double>(), in.at(corner).at(k).get<double>(), 1e-6) << mesh << corner;
+      }
+    }
+    const HandlePly ply = read_handle_ply(out);
+    ASSERT_EQ(static_cast<long>(ply.label.size()), ply.faces) << "malformed " << out;
+    ASSERT_GT(ply.faces, 0);
+    int on_handle = 0;
+    for (size_t i = 0; i < ply.label.size(); ++i) {
+      EXPECT_GE(ply.label[i], 0);
+      EXPECT_LT(ply.label[i], parts);
+      EXPECT_EQ(ply.handle[i], ply.label[i] == handle ? 1 : 0) << "face " << i;
+      on_handle += ply.handle[i];
+    }
+    EXPECT_GT(on_handle, 0) << mesh;
+  }
 }
 
 TEST_F(GbcPlan, MugGivesACertifiedGraspOnTheHandle) {
